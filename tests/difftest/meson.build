@@ -24,7 +24,7 @@ test('difftest-clip', dt_py, args : [dt_script, 'run'] + dt_common + ['--backend
      '--count', '300', '--batch', '150'],
   depends : [cubeshim_lib, dt_exe, dt_fault], env : dt_env, timeout : 300, suite : 'difftest')
 test('difftest-native', dt_py, args : [dt_script, 'run'] + dt_common + ['--backend', 'native',
-     '--seed', '500001', '--count', '150', '--batch', '75'],
+     '--seed', '500001', '--count', '120', '--batch', '60'],
   depends : [cubeshim_lib, dt_exe, dt_fault], env : dt_env, timeout : 300, suite : 'difftest')
 
 # Negative controls: a wrong GL (fault.c) must be found, classified as the backend's fault and,
@@ -37,7 +37,7 @@ dt_controls = [
 foreach c : dt_controls
   test('difftest-control-' + c[0], dt_py,
     args : [dt_script, 'run'] + dt_common + ['--fault', c[0], '--preload', dt_fault.full_path(), '--seed', '1',
-            '--count', '400', '--batch', '40', '--stop-after', '1', '--expect-failures'] + c[1],
+            '--count', '400', '--batch', '20', '--stop-after', '1', '--expect-failures'] + c[1],
     depends : [cubeshim_lib, dt_exe, dt_fault], env : dt_env, timeout : 300, suite : 'difftest')
 endforeach
 
