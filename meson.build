@@ -80,3 +80,11 @@ pkg.generate(
 if fs.exists('tools/accuracy/meson.build')
   subdir('tools/accuracy')
 endif
+
+# Issue 4 parts 1, 6, 7 (branch difftest): the host trace check, piglit under clip, differential
+# testing.  After the launcher, which their tests run.
+foreach d : ['tests/trace', 'tests/difftest', 'tests/piglit-clip']
+  if fs.exists(d / 'meson.build')
+    subdir(d)
+  endif
+endforeach

@@ -1,0 +1,717 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""difftest.py — differential testing of cubeshim against the raw host (issue 4, part 7).
+
+    difftest.py run    --exe EXE --launcher L [--backend clip] [--seed S] [--count N]
+                       [--batch B] [--out DIR] [--shrink] [--driver softpipe|llvmpipe]
+    difftest.py replay --exe EXE --launcher L [--backend clip] FILE.seq...
+    difftest.py shrink --exe EXE --launcher L [--backend clip] --seed S [--save NAME --why TEXT]
+
+The same sequences (tests/difftest/cubeshim-difftest, a seed each) run on the raw host and
+through `cubeshim --backend B`; every op's glGetError list, every query result and the final
+image are compared.  The rules (README.md says why):
+
+* op results: equal as text.
+* image (32x32 RGBA8): a pixel differs when a channel differs by more than 1/255.  Differing
+  pixels are excused when they are at a face seam: the seam mask (the same sequence rendered
+  with every cube face one flat value, colours white, fixed environment; --mask) has, in the
+  3x3 neighbourhood of the pixel in either run, two covered values that differ.  Coverage (mask
+  alpha) must be equal pixel for pixel: the emulation must be watertight.  Up to TIE_MAX other
+  differing pixels are excused as texel ties when the pixel's value in B equals (within 2/255)
+  one of its neighbours' values on the raw host.
+* classification of a divergence, using a third run through the native backend (spec-correcting
+  passthrough) with --notes: if native agrees with B and not with the raw host, and the
+  sequence contains a documented Mesa deviation (conformance/expectations.txt) before the item —
+  D1 a draw with an incomplete cube map enabled beside another target (native run's notes),
+  D2 a bordered TexImage/CopyTexImage that succeeded, D3 a cube proxy TexImage2D compiled into
+  a display list, D4 an empty face's TEXTURE_INTERNAL_FORMAT (raw says GL_RGBA, the spec 1) —
+  it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
+  with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
+  backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
+
+Exit 0 when no failure, 1 otherwise, 77 when the backend is not built (the layer ran another).
+"""
+import argparse
+import base64
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+import zlib
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..', 'piglit-clip'))
+import backend_log  # noqa: E402
+
+TOL = 1             # per channel, in 1/255
+TIE_TOL = 2
+TIE_MAX = 4
+MASK_DISTINCT = 6   # mask values differ by 16 per face; blends and rounding stay below 6
+SKIP = 77
+GL_RGBA = 6408
+
+# ---------------------------------------------------------------------------------------------
+# transcripts
+
+
+class Seq:
+    def __init__(self, seed):
+        self.seed = seed
+        self.ops = []          # (k, op text, result text)
+        self.notes = []        # (k, text)
+        self.image = None      # bytes, RGBA rows bottom first
+        self.complete = False
+
+
+def parse_transcript(text):
+    """{seed: Seq} of a transcript; an incomplete last sequence (a crash) has complete=False."""
+    seqs, cur = {}, None
+    for line in text.splitlines():
+        if line.startswith('S '):
+            cur = Seq(int(line[2:]))
+            seqs[cur.seed] = cur
+        elif cur is None:
+            continue
+        elif line.startswith('E '):
+            cur.complete = True
+            cur = None
+        elif line.startswith('I '):
+            parts = line.split(' ', 3)
+            raw = zlib.decompress(base64.b64decode(parts[3])) if len(parts) > 3 and parts[3] else b''
+            cur.image = raw
+        elif line.startswith('N '):
+            k, _, rest = line[2:].partition(' ')
+            cur.notes.append((int(k), rest))
+        else:
+            head, sep, res = line.partition(' | ')
+            k, _, op = head.partition(' ')
+            if k.isdigit():
+                cur.ops.append((int(k), op, res if sep else ''))
+    return seqs
+
+
+# ---------------------------------------------------------------------------------------------
+# running the program
+
+
+class Runner:
+    def __init__(self, a):
+        self.a = a
+        self.env = dict(os.environ)
+        for k in ('CUBESHIM_BACKEND', 'LD_PRELOAD', 'CUBESHIM_LOG'):
+            self.env.pop(k, None)
+        if a.driver:
+            self.env['GALLIUM_DRIVER'] = a.driver
+        # llvmpipe: no rasterizer threads (a 32x32 frame gains nothing from them; 20% less CPU)
+        self.env.setdefault('LP_NUM_THREADS', '0')
+        self.seen_backends = set()
+
+    def command(self, side, args):
+        exe = [self.a.exe, '--seq-timeout', str(self.a.seq_timeout)] + args
+        if side == 'raw':
+            return exe, dict(self.env)
+        if side == 'fault':
+            return exe, dict(self.env, LD_PRELOAD=self.a.preload, DT_FAULT=self.a.fault)
+        env = dict(self.env, CUBESHIM_LOG='1')
+        return [self.a.launcher, '--backend', side] + exe, env
+
+    def run(self, side, args, stdin=None, timeout=None):
+        cmd, env = self.command(side, args)
+        try:
+            # a hung sequence is killed by its own alarm (120 s); this bounds the whole batch
+            p = subprocess.run(cmd, env=env, input=stdin, capture_output=True, text=True,
+                               timeout=timeout or max(self.a.timeout, 30 * self.a.batch))
+            out, err, rc = p.stdout, p.stderr, p.returncode
+        except subprocess.TimeoutExpired as e:
+            out = e.stdout.decode(errors='replace') if isinstance(e.stdout, bytes) else (e.stdout or '')
+            err, rc = 'timeout', 'timeout'
+        if side not in ('raw', 'fault'):
+            self.seen_backends.update(backend_log.backends(err))
+            status, why = backend_log.verdict(err, side)
+            if status == 'skip':
+                raise BackendMissing(why)
+        return parse_transcript(out), rc, err
+
+    def seeds(self, side, seed, count, extra=()):
+        return self.run(side, ['--seed', str(seed), '--count', str(count)] + list(extra))
+
+    def replay(self, side, texts, extra=()):
+        return self.run(side, ['--replay', '-'] + list(extra), stdin='\n---\n'.join(texts) + '\n')
+
+
+class BackendMissing(Exception):
+    pass
+
+
+# ---------------------------------------------------------------------------------------------
+# comparison
+
+
+def px(img, x, y):
+    o = 4 * (y * 32 + x)
+    return img[o:o + 4]
+
+
+def near(p, q, tol):
+    return all(abs(a - b) <= tol for a, b in zip(p, q))
+
+
+def neighbours(x, y):
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            if (dx or dy) and 0 <= x + dx < 32 and 0 <= y + dy < 32:
+                yield x + dx, y + dy
+
+
+def seam_at(mask, x, y):
+    """Two covered mask values that differ in the 3x3 neighbourhood of (x, y)."""
+    vals = [px(mask, x, y)] + [px(mask, u, v) for u, v in neighbours(x, y)]
+    covered = [p for p in vals if p[3] > 0]
+    return any(not near(covered[0], p, MASK_DISTINCT) for p in covered[1:])
+
+
+def image_verdict(raw, other, masks=None):
+    """(ok, summary).  masks = (raw mask, other mask) or None (not computed yet)."""
+    if raw is None or other is None or len(raw) != len(other):
+        return False, 'image missing'
+    diff = [(x, y) for y in range(32) for x in range(32)
+            if not near(px(raw, x, y), px(other, x, y), TOL)]
+    if not diff:
+        return True, 'equal'
+    if masks is None:
+        return None, '%d pixels differ' % len(diff)
+    mraw, moth = masks
+    cover = [(x, y) for y in range(32) for x in range(32)
+             if (px(mraw, x, y)[3] > 0) != (px(moth, x, y)[3] > 0)]
+    seam, tie, bad = 0, 0, []
+    for x, y in diff:
+        if seam_at(mraw, x, y) or seam_at(moth, x, y):
+            seam += 1
+        elif any(near(px(other, x, y), px(raw, u, v), TIE_TOL) for u, v in neighbours(x, y)):
+            tie += 1
+        else:
+            bad.append((x, y))
+    ok = not bad and not cover and tie <= TIE_MAX
+    worst = max(max(abs(a - b) for a, b in zip(px(raw, x, y), px(other, x, y))) for x, y in diff)
+    s = '%d differ (max %d/255): %d at seams, %d texel ties, %d other%s; coverage differs at %d' % (
+        len(diff), worst, seam, tie, len(bad), (' e.g. (%d,%d) raw %s vs %s' % (
+            bad[0][0], bad[0][1], tuple(px(raw, *bad[0])), tuple(px(other, *bad[0])))) if bad else '',
+        len(cover))
+    return ok, s
+
+
+def first_divergence(raw, other, masks=None):
+    """(index or 'image' or None, description) of the first item where two runs differ."""
+    if not raw.complete:
+        return 'host-crash', 'the sequence does not complete on the raw host'
+    if not other.complete:
+        return 'crash', 'the sequence does not complete through cubeshim (crash, hang or exit)'
+
+    for (k, op, r1), (_, _, r2) in zip(raw.ops, other.ops):
+        if r1 != r2:
+            return k, '%s: raw "%s", other "%s"' % (op, r1, r2)
+    if len(raw.ops) != len(other.ops):
+        return 'crash', 'op counts differ'
+    ok, s = image_verdict(raw.image, other.image, masks)
+    if ok:
+        return None, s
+    return 'image', s
+
+
+# ---------------------------------------------------------------------------------------------
+# classification
+
+
+def draw_format(w):
+    """{attribute: components} a draw op sends per vertex (None: not a draw), as Mesa's display
+    list compiler sees it: glRect is glVertex2f; arrays send what their ATTRS name."""
+    if w[0] == 'Prim' and len(w) > 2:
+        f = {}
+        for word in w[2].split('+'):
+            if len(word) >= 3 and word[1].isdigit():
+                key = word[0] + (word[-1] if word[0] == 'M' else '')
+                f[key] = int(word[1])
+        return f
+    if w[0] == 'Sphere' and len(w) > 7:
+        f = {'N': 3, 'V': 3}
+        f.update({'T': 3} if 'T' in w[7] else {})
+        f.update({'C': 3} if 'C' in w[7] else {})
+        return f
+    if w[0] == 'Rect':
+        return {'V': 2}
+    if w[0] == 'BadInBegin':
+        return {'N': 3, 'V': 3}
+    if w[0] == 'Arrays' and len(w) > 4:
+        names = {'V': ('V', 3), 'N': ('N', 3), 'T': ('T', 4), 'C': ('C', 4), '1': ('M1', 4)}
+        if w[1] == 'Interleaved':
+            return {'T': 4, 'C': 4, 'N': 3, 'V': 4}
+        return dict(names[c] for c in w[4] if c in names)
+    return None
+
+
+def triggers(native):
+    """Op index of the first occurrence of each documented Mesa deviation in the native run."""
+    t = {}
+    compiling, mode, last_fmt = False, '', None
+    for k, op, res in native.ops:
+        w = op.split()
+        ok = res.startswith('e=0')
+        if w[0] in ('TexImage2D', 'CopyTexImage2D') and ok:
+            border = w[6] if w[0] == 'TexImage2D' else (w[8] if len(w) > 8 else '0')
+            if border == '1':
+                t.setdefault('D2', k)
+        if w[0] == 'TexImage2D' and len(w) > 1 and w[1] == 'GL_PROXY_TEXTURE_CUBE_MAP' and compiling:
+            t.setdefault('D3', k)
+        if compiling and mode == 'GL_COMPILE_AND_EXECUTE':
+            # D5 (README): a draw that brings a vertex attribute (or a larger size) the previous
+            # draw of the list did not have makes the list's next command report INVALID_OPERATION
+            fmt = draw_format(w)
+            if fmt is not None:
+                if last_fmt is not None and any(n > last_fmt.get(a, 0) for a, n in fmt.items()):
+                    t.setdefault('D5', k + 1)
+                last_fmt = fmt
+        if w[0] == 'NewList' and ok:
+            compiling, mode, last_fmt = True, w[2] if len(w) > 2 else '', None
+        if w[0] == 'EndList' and ok:
+            compiling = False
+    for k, note in native.notes:
+        if note.startswith('D1'):
+            t.setdefault('D1', k)
+    return t
+
+
+def item_of(seq, where):
+    if where == 'image':
+        return seq.image
+    for k, op, res in seq.ops:
+        if k == where:
+            return op, res
+    return None
+
+
+def d4(raw_item, other_item):
+    op, r1 = raw_item
+    _, r2 = other_item
+    return 'GL_TEXTURE_INTERNAL_FORMAT' in op and r1.endswith('v=%d' % GL_RGBA) and \
+        r2.endswith('v=1')
+
+
+def classify(where, raw, other, native, masks=None, b_is_native=False):
+    """'ok', 'host-deviation:Dn', 'backend', 'layer', 'three-way', 'native' or 'crash'.
+    masks = (raw, other, native) mask images, for an image item.  When B is the native backend
+    itself, its run is the third opinion too: a divergence no deviation explains is 'native'."""
+    if where is None:
+        return 'ok'
+    if where in ('crash', 'host-crash'):
+        return where
+    if not native.complete:
+        return 'three-way'
+    n_item, o_item, r_item = item_of(native, where), item_of(other, where), item_of(raw, where)
+    if where == 'image':
+        mr, mo, mn = masks if masks else (None, None, None)
+        have = mr is not None and mo is not None and mn is not None
+        n_eq_o = have and image_verdict(native.image, other.image, (mn, mo))[0] is True
+        n_eq_r = have and image_verdict(raw.image, native.image, (mr, mn))[0] is True
+    else:
+        n_eq_o, n_eq_r = n_item == o_item, n_item == r_item
+    if where != 'image' and d4(r_item, o_item) and (n_eq_o or b_is_native):
+        return 'host-deviation:D4'
+    found = triggers(native)
+    at = len(raw.ops) if where == 'image' else where
+    if found.get('D5', at + 1) <= at:
+        return 'host-deviation:D5'       # the host's error is the deviation, whatever native says
+    explained = [name for name, k in sorted(found.items(), key=lambda kv: kv[1])
+                 if k <= at and name != 'D5']    # the trigger op may itself be the item
+    if b_is_native:
+        return 'host-deviation:' + explained[0] if explained else 'native'
+    if n_eq_r:
+        return 'backend'
+    if not n_eq_o:
+        return 'three-way'
+    return 'host-deviation:' + explained[0] if explained else 'layer'
+
+
+# ---------------------------------------------------------------------------------------------
+# judging one sequence end to end (re-running with masks and native when needed)
+
+
+class Judge:
+    """Judges pairs of runs, re-running what the rules need (seam masks, the native backend)
+    once per batch: sources are all seeds (re-run with --seeds) or all op texts (--replay)."""
+
+    def __init__(self, runner, backend):
+        self.r, self.backend = runner, backend
+
+    def aux(self, side, sources, extra):
+        if not sources:
+            return []
+        if sources[0][0] == 'seed':
+            got = self.r.run(side, ['--seeds', ','.join(str(x[1]) for x in sources)] + extra)[0]
+            return [got.get(x[1], Seq(x[1])) for x in sources]
+        texts = ['# seed: %d\n%s' % (i, x[1]) for i, x in enumerate(sources)]
+        got = self.r.replay(side, texts, extra)[0]
+        return [got.get(i, Seq(i)) for i in range(len(sources))]
+
+    def judge_many(self, raws, others, sources):
+        """[(class, where, description)] for each pair."""
+        n = len(raws)
+        first = [first_divergence(raws[i], others[i]) for i in range(n)]
+        img = [i for i in range(n) if first[i][0] == 'image']
+        masks = {}
+        if img:
+            mr = self.aux('raw', [sources[i] for i in img], ['--mask'])
+            mo = self.aux(self.backend, [sources[i] for i in img], ['--mask'])
+            for j, i in enumerate(img):
+                masks[i] = (mr[j].image, mo[j].image)
+                if masks[i][0] is None or masks[i][1] is None:
+                    first[i] = ('crash', 'a mask run did not complete')
+                else:
+                    first[i] = first_divergence(raws[i], others[i], masks[i])
+        out = [None] * n
+        need = []
+        for i in range(n):
+            where, desc = first[i]
+            if where is None:
+                out[i] = ('ok', None, desc)
+            elif where in ('crash', 'host-crash'):
+                out[i] = (where, where, desc)
+            else:
+                need.append(i)
+        natives = self.aux('native', [sources[i] for i in need], ['--notes'])
+        nimg = [i for i in need if first[i][0] == 'image']
+        nmask = dict(zip(nimg, self.aux('native', [sources[i] for i in nimg], ['--mask'])))
+        for j, i in enumerate(need):
+            where, desc = first[i]
+            m = masks[i] + (nmask[i].image,) if i in nmask else None
+            out[i] = (classify(where, raws[i], others[i], natives[j], m,
+                               self.backend == 'native'), where, desc)
+        return out
+
+    def judge(self, raw, other, source):
+        return self.judge_many([raw], [other], [source])[0]
+
+
+# ---------------------------------------------------------------------------------------------
+# shrinking: delta debugging over op lines
+
+
+def gen_text(runner, seed):
+    p = subprocess.run([runner.a.exe, '--gen', '--seed', str(seed)], capture_output=True, text=True)
+    return p.stdout
+
+
+def op_lines(text):
+    return [l for l in text.splitlines() if l and not l.startswith('#')]
+
+
+def signature(judged):
+    cls, where, _ = judged
+    return cls
+
+
+def ddmin(lines, fails, log):
+    """Smallest-found subsequence of lines for which fails(candidates) reports failure.
+    fails takes a list of candidate line lists and returns the index of the first failing one."""
+    n = 2
+    while len(lines) >= 2:
+        chunk = max(1, len(lines) // n)
+        parts = [lines[i:i + chunk] for i in range(0, len(lines), chunk)]
+        cands = [p for p in parts] + [sum(parts[:i] + parts[i + 1:], []) for i in range(len(parts))]
+        cands = [c for c in cands if c and len(c) < len(lines)]
+        hit = fails(cands)
+        if hit is not None:
+            lines = cands[hit]
+            n = 2 if hit < len(parts) else max(n - 1, 2)
+            log('  shrink: %d ops' % len(lines))
+            continue
+        if n >= len(lines):
+            break
+        n = min(len(lines), n * 2)
+    return lines
+
+
+def op_name(seq, where):
+    """The first word of the op at which a divergence was found ('image', 'crash')."""
+    if not isinstance(where, int):
+        return where
+    for k, op, _ in seq.ops:
+        if k == where:
+            return op.split()[0]
+    return None
+
+
+def shrink(runner, judge, text, want, log=print):
+    """want = (class, op name or 'image'/'crash'): the divergence to keep while shrinking."""
+    backend = judge.backend
+
+    def fails(cands):
+        texts = ['# seed: %d\n%s' % (i, '\n'.join(c)) for i, c in enumerate(cands)]
+        raw = runner.replay('raw', texts)[0]
+        oth = runner.replay(backend, texts)[0]
+        idx = [i for i in range(len(cands)) if i in raw and i in oth]
+        got = judge.judge_many([raw[i] for i in idx], [oth[i] for i in idx],
+                               [('text', '\n'.join(cands[i])) for i in idx])
+        for i, (cls, where, _) in zip(idx, got):
+            if (cls, op_name(raw[i], where)) == want:
+                return i
+        return None
+
+    return ddmin(op_lines(text), fails, log)
+
+
+# ---------------------------------------------------------------------------------------------
+# commands
+
+
+def side_b(a):
+    return 'fault' if a.fault else a.backend
+
+
+def signature(seq, where, desc):
+    """What kind of divergence this is, for grouping: op name and the two error lists, or the
+    image rule's verdict (coverage / pixels)."""
+    if where == 'image':
+        return 'image:' + ('coverage' if not desc.endswith('coverage differs at 0') else 'pixels')
+    if not isinstance(where, int):
+        return str(where)
+    for k, op, _ in seq.ops:
+        if k == where:
+            errs = re.findall(r'raw "(e=[^ "]*)[^"]*", other "(e=[^ "]*)', desc)
+            return op.split()[0] + (' %s/%s' % errs[0] if errs else ' result')
+    return '?'
+
+
+def judge_batch(judge, raw, oth, seeds, b, oerr):
+    """[(seed, class, where, description, signature)] of one batch; stops at a missing seed."""
+    out, have = [], []
+    for s in seeds:
+        if raw.get(s) is None or oth.get(s) is None:
+            break
+        have.append(s)
+    got = judge.judge_many([raw[s] for s in have], [oth[s] for s in have],
+                           [('seed', s) for s in have])
+    for s, (cls, where, desc) in zip(have, got):
+        out.append((s, cls, where, desc, signature(raw[s], where, desc) if cls != 'ok' else ''))
+    if len(have) < len(seeds):
+        # the batch process stopped (a timeout): this sequence is lost, the next batch goes on
+        s = seeds[len(have)]
+        tail = ' '.join(oerr.strip().splitlines()[-1:]) if oerr else ''
+        cls = 'host-crash' if raw.get(s) is None else 'crash'
+        out.append((s, cls, cls, 'no transcript through %s: %s' % (b, tail), cls))
+    return out
+
+
+def cmd_run(a):
+    runner = Runner(a)
+    b = side_b(a)
+    judge = Judge(runner, b)
+    t0 = time.time()
+    if b != 'fault':
+        runner.seeds(b, a.seed, 1)          # raises BackendMissing at once if b is not built
+    counts, results = {}, []
+    seed, end = a.seed, a.seed + a.count
+    pool = ThreadPoolExecutor(max_workers=4)
+
+    def launch(first):
+        n = min(a.batch, end - first)
+        return first, n, pool.submit(runner.seeds, 'raw', first, n), pool.submit(runner.seeds, b, first, n)
+
+    pending = launch(seed) if seed < end else None
+    while pending:
+        first, n, fr, fo = pending
+        (raw, _, _), (oth, _, oerr) = fr.result(), fo.result()
+        got = judge_batch(judge, raw, oth, list(range(first, first + n)), b, oerr)
+        nxt = got[-1][0] + 1 if got else first + n
+        pending = launch(nxt) if nxt < end else None        # the next batch runs while we judge
+        for r in got:
+            counts[r[1]] = counts.get(r[1], 0) + 1
+            if r[1] != 'ok':
+                results.append(r)
+        if not a.quiet:
+            print('[%d/%d] %.0f s %s' % (nxt - a.seed, a.count, time.time() - t0,
+                                         ' '.join('%s=%d' % kv for kv in sorted(counts.items()))),
+                  file=sys.stderr, flush=True)
+        fails = [r for r in results if not r[1].startswith('host-')]
+        if a.stop_after and len(fails) >= a.stop_after:
+            if pending:
+                pending[2].cancel(), pending[3].cancel()
+            break
+    pool.shutdown(wait=True)
+    return report(a, runner, judge, counts, results, time.time() - t0)
+
+
+def save_reproducer(path, fields, lines):
+    with open(path, 'w') as f:
+        for k, v in fields:
+            if v not in (None, ''):
+                f.write('# %s: %s\n' % (k, v))
+        f.write('\n'.join(lines) + '\n')
+
+
+def report(a, runner, judge, counts, results, secs):
+    total = sum(counts.values())
+    print('%d sequences in %.1f s (%.1f ms each, raw and %s side by side): %s' % (
+        total, secs, 1000 * secs / max(total, 1), side_b(a),
+        ', '.join('%s %d' % kv for kv in sorted(counts.items()))))
+    groups = {}
+    for r in results:
+        groups.setdefault((r[1], r[4]), []).append(r)
+    fails = [r for r in results if not r[1].startswith('host-')]
+    print('%d kinds of divergence:' % len(groups))
+    for (cls, sig), rs in sorted(groups.items(), key=lambda kv: -len(kv[1])):
+        s, _, where, desc, _ = rs[0]
+        print('  %-16s %-48s %5d  e.g. seed %d at %s: %s' % (cls, sig, len(rs), s, where,
+                                                           desc[:160]))
+    shrunk, last_reproducer = 0, None
+    for (cls, sig), rs in sorted(groups.items(), key=lambda kv: -len(kv[1])):
+        if not a.shrink or cls.startswith('host-') or shrunk >= a.shrink_max:
+            continue
+        shrunk += 1
+        s, _, where, desc, _ = rs[0]
+        text = gen_text(runner, s)
+        raw1 = runner.seeds('raw', s, 1)[0].get(s, Seq(0))
+        lines = shrink(runner, judge, text, (cls, op_name(raw1, where)),
+                       log=lambda m: print(m, file=sys.stderr))
+        print('minimal reproducer, seed %d [%s %s], %d of %d ops:' % (
+            s, cls, sig, len(lines), len(op_lines(text))))
+        for l in lines:
+            print('    ' + l)
+        last_reproducer = lines
+        if a.out:
+            os.makedirs(a.out, exist_ok=True)
+            save_reproducer(os.path.join(a.out, 'seed-%d.seq' % s), [
+                ('seed', s), ('backend', side_b(a)), ('fault', a.fault), ('class', cls),
+                ('signature', sig), ('sequences with it', '%d of %d' % (len(rs), total)),
+                ('first divergence', desc[:300])], lines)
+    if a.expect_failures:
+        return judge_control(a, fails, last_reproducer)
+    print('PASS' if not fails else 'FAIL: %d diverging sequences' % len(fails))
+    return 1 if fails else 0
+
+
+def judge_control(a, fails, reproducer):
+    """A negative control passes when the run found the injected fault as a backend divergence
+    and (with --shrink) shrank it to a few ops that include the faulty call."""
+    problems = []
+    if not fails:
+        problems.append('no divergence found')
+    elif any(r[1] != 'backend' for r in fails):
+        problems.append('classified %s, not backend' % sorted(set(r[1] for r in fails)))
+    if a.shrink and a.reproducer_max:
+        if reproducer is None:
+            problems.append('nothing was shrunk')
+        elif len(reproducer) > a.reproducer_max:
+            problems.append('the reproducer has %d ops, more than %d' % (len(reproducer),
+                                                                        a.reproducer_max))
+        elif a.reproducer_has and not any(a.reproducer_has in l for l in reproducer):
+            problems.append('the reproducer lacks "%s"' % a.reproducer_has)
+    for p in problems:
+        print('FAIL: negative control (fault %s): %s' % (a.fault, p))
+    if not problems:
+        print('PASS: the negative control (fault %s) found %d diverging sequences%s' % (
+            a.fault, len(fails), ', shrunk to %d ops' % len(reproducer) if reproducer else ''))
+    return 1 if problems else 0
+
+
+def read_seq(path):
+    with open(path) as f:
+        text = f.read()
+    meta = dict(re.findall(r'^# (\w[\w ]*): (.*)$', text, re.M))
+    return text, meta
+
+
+def cmd_replay(a):
+    """Replays regression files; each says its backend (and fault), and what to expect
+    (`# expect: backend` for the controls; the default is that no divergence remains)."""
+    runner = Runner(a)
+    failed = skipped = 0
+    for path in a.files:
+        text, meta = read_seq(path)
+        b = side_b(a) if a.force_backend else meta.get('backend', side_b(a))
+        if b == 'fault':
+            a.fault = meta.get('fault', a.fault)
+        judge = Judge(runner, b)
+        try:
+            raw = next(iter(runner.replay('raw', [text])[0].values()), Seq(0))
+            oth = next(iter(runner.replay(b, [text])[0].values()), Seq(0))
+            cls, where, desc = judge.judge(raw, oth, ('text', text))
+        except BackendMissing as e:
+            print('skip %s: %s' % (os.path.basename(path), e))
+            skipped += 1
+            continue
+        expect = meta.get('expect', 'ok')
+        good = cls == expect or (expect == 'ok' and cls.startswith('host-deviation'))
+        print('%s %s [%s]: %s%s (expect %s)%s' % (
+            'ok  ' if good else 'FAIL', os.path.basename(path), b, cls,
+            '' if where is None else ' at %s' % where, expect, '' if good else ': ' + desc[:300]))
+        failed += not good
+    if failed:
+        return 1
+    return SKIP if skipped == len(a.files) else 0
+
+
+def cmd_shrink(a):
+    runner = Runner(a)
+    judge = Judge(runner, side_b(a))
+    text = gen_text(runner, a.seed)
+    raw = runner.seeds('raw', a.seed, 1)[0].get(a.seed, Seq(0))
+    oth = runner.seeds(side_b(a), a.seed, 1)[0].get(a.seed, Seq(0))
+    cls, where, desc = judge.judge(raw, oth, ('seed', a.seed))
+    print('seed %d: %s at %s: %s' % (a.seed, cls, where, desc))
+    if cls == 'ok' or cls.startswith('host-deviation'):
+        return 0
+    lines = shrink(runner, judge, text, (cls, op_name(raw, where)),
+                   log=lambda m: print(m, file=sys.stderr))
+    out = '# name: %s\n# why: %s\n# seed: %d\n# backend: %s\n%s# class: %s\n# first divergence: %s\n%s\n' % (
+        a.save or 'seed-%d' % a.seed, a.why or '', a.seed, side_b(a),
+        '# fault: %s\n' % a.fault if a.fault else '', cls, desc[:300], '\n'.join(lines))
+    print(out)
+    if a.save:
+        path = os.path.join(HERE, 'regress', a.save + '.seq')
+        with open(path, 'w') as f:
+            f.write(out)
+        print('wrote ' + path)
+    return 1
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('command', choices=('run', 'replay', 'shrink'))
+    ap.add_argument('files', nargs='*')
+    ap.add_argument('--exe', required=True)
+    ap.add_argument('--launcher', required=True)
+    ap.add_argument('--backend', default='clip')
+    ap.add_argument('--force-backend', action='store_true', help='replay: ignore the files\' backend')
+    ap.add_argument('--fault', help='the other side is the raw host with tests/difftest/fault.c '
+                                    'preloaded, injecting this fault (negative control)')
+    ap.add_argument('--preload', help='the fault library')
+    ap.add_argument('--seed', type=int, default=1)
+    ap.add_argument('--count', type=int, default=200)
+    ap.add_argument('--batch', type=int, default=100)
+    ap.add_argument('--driver', default='llvmpipe')
+    ap.add_argument('--timeout', type=int, default=600, help='per batch process (at least 30 s a sequence)')
+    ap.add_argument('--seq-timeout', type=int, default=30, help='one sequence (its own alarm)')
+    ap.add_argument('--shrink', action='store_true')
+    ap.add_argument('--shrink-max', type=int, default=5)
+    ap.add_argument('--out')
+    ap.add_argument('--save')
+    ap.add_argument('--why')
+    ap.add_argument('--show', type=int, default=20)
+    ap.add_argument('--quiet', action='store_true')
+    ap.add_argument('--expect-failures', action='store_true')
+    ap.add_argument('--stop-after', type=int, default=0, help='stop after this many failures')
+    ap.add_argument('--reproducer-max', type=int, default=0)
+    ap.add_argument('--reproducer-has')
+    a = ap.parse_intermixed_args()
+    try:
+        return {'run': cmd_run, 'replay': cmd_replay, 'shrink': cmd_shrink}[a.command](a)
+    except BackendMissing as e:
+        print('SKIP: ' + str(e))
+        return SKIP
+
+
+if __name__ == '__main__':
+    sys.exit(main())
