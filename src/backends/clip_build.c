@@ -502,6 +502,20 @@ static bool walk_independent(struct walk *w)
     return true;
 }
 
+/* Strip triangle i has two equal vertex positions (strips joined by repeated vertices, as
+ * emu_geom_eval.c joins a mesh's rows): its window area is exactly zero, so in polygon mode
+ * FILL it makes no fragment, and splitting it would only make slivers.  In LINE and POINT
+ * modes its edges and vertices are drawn: it is kept. */
+static bool degenerate(const struct walk *w, size_t i)
+{
+    const struct cs_emu_vertex *v = w->d->v;
+    if (w->b->edge_flags || w->b->point_mode)
+        return false;
+    return !memcmp(v[i].pos, v[i + 1].pos, sizeof v->pos) ||
+           !memcmp(v[i + 1].pos, v[i + 2].pos, sizeof v->pos) ||
+           !memcmp(v[i].pos, v[i + 2].pos, sizeof v->pos);
+}
+
 static bool walk_connected(struct walk *w)
 {
     const struct clip_draw *d = w->d;
@@ -527,7 +541,8 @@ static bool walk_connected(struct walk *w)
         return d->mode == GL_LINE_STRIP || seg(w, n - 1, 0);
     case GL_TRIANGLE_STRIP:
         for (size_t i = 0; i + 2 < n; i++)
-            if (!(i & 1 ? tri(w, i + 1, i, i + 2, 1, 1, 1) : tri(w, i, i + 1, i + 2, 1, 1, 1)))
+            if (!degenerate(w, i) &&
+                !(i & 1 ? tri(w, i + 1, i, i + 2, 1, 1, 1) : tri(w, i, i + 1, i + 2, 1, 1, 1)))
                 return false;
         return true;
     case GL_TRIANGLE_FAN:

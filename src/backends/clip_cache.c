@@ -5,20 +5,36 @@
 #include <stdlib.h>
 #include <string.h>
 
-static uint64_t fnv(uint64_t h, const void *p, size_t n)
+/* A word-at-a-time multiplicative hash (the key is several kilobytes and every draw hashes
+ * it: a byte-wise FNV cost more than building a small draw).  Memory is read with memcpy
+ * (no alignment assumed); a tail shorter than a word is folded in bytewise. */
+static uint64_t mix(uint64_t h, uint64_t w)
+{
+    h = (h ^ w) * UINT64_C(0x9e3779b97f4a7c15);
+    return h ^ (h >> 29);
+}
+
+static uint64_t hash_bytes(uint64_t h, const void *p, size_t n)
 {
     const unsigned char *b = p;
-    for (size_t i = 0; i < n; i++)
-        h = (h ^ b[i]) * UINT64_C(0x100000001b3);
-    return h;
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        uint64_t w;
+        memcpy(&w, b + i, sizeof w);
+        h = mix(h, w);
+    }
+    uint64_t tail = 0;
+    for (size_t k = 0; i < n; i++, k++)
+        tail |= (uint64_t)b[i] << (8 * k);
+    return mix(h, tail ^ (uint64_t)n);
 }
 
 uint64_t clip_cache_hash(const struct clip_cache_key *k, const struct cs_emu_vertex *v)
 {
-    uint64_t h = fnv(UINT64_C(0xcbf29ce484222325), k, offsetof(struct clip_cache_key, lit));
+    uint64_t h = hash_bytes(UINT64_C(0xcbf29ce484222325), k, offsetof(struct clip_cache_key, lit));
     size_t step = k->n > 64 ? k->n / 64 : 1;
     for (size_t i = 0; i < k->n; i += step)
-        h = fnv(h, &v[i], sizeof v[i]);
+        h = hash_bytes(h, &v[i], sizeof v[i]);
     return h;
 }
 

@@ -336,10 +336,36 @@ static GLenum fill_strip(struct cs_context *c)
                                                                           : GL_QUAD_STRIP;
 }
 
+/* Filled and smooth: the rows' triangle strips as one strip, each row joined to the next by
+ * repeating the row's last vertex and the next row's first.  The four triangles so added have
+ * two equal vertices: no area, no fragments in polygon mode FILL (the only mode this is used
+ * in), and each row still starts at an even position, so every real triangle keeps its vertex
+ * order, winding and pixels.  One draw instead of one per row: the layer's per-draw work (plan,
+ * host set-up, one host draw per face) is paid once per mesh. */
+static void mesh2_strip(struct mesh *m, GLint p1, GLint p2, GLint q1, GLint q2)
+{
+    mesh_begin(m, GL_TRIANGLE_STRIP);
+    for (GLint i = q1; i < q2; i++) {
+        if (i > q1) {
+            mesh_point(m, p2, i);          /* the previous row's last vertex, again */
+            mesh_point(m, p1, i);          /* this row's first vertex, twice */
+        }
+        for (GLint j = p1; j <= p2; j++) {
+            mesh_point(m, j, i);
+            mesh_point(m, j, i + 1);
+        }
+    }
+    mesh_end(m);
+}
+
 static void mesh2(struct mesh *m, GLenum mode, GLint p1, GLint p2, GLint q1, GLint q2)
 {
     if (mode == GL_FILL) {
         GLenum strip = q1 < q2 ? fill_strip(m->c) : GL_QUAD_STRIP;
+        if (strip == GL_TRIANGLE_STRIP) {
+            mesh2_strip(m, p1, p2, q1, q2);
+            return;
+        }
         for (GLint i = q1; i < q2; i++) {
             mesh_begin(m, strip);
             for (GLint j = p1; j <= p2; j++) {
