@@ -61,6 +61,7 @@ void clip_build_free(struct clip_build *b)
         free(b->pool[i].back);
     }
     free(b->pool);
+    free(b->gen);
     clip_split_free(&b->split);
     memset(b, 0, sizeof *b);
 }
@@ -155,16 +156,14 @@ static void set_colors(struct cs_emu_vertex *o, const struct clip_lit *l)
 }
 
 /* A generated vertex: the recipe over the triangle's vertices tri[0..2] applied to every
- * attribute, the face coordinates from the interpolated directions, the colours from the
- * interpolated lit colours (or, flat, from the provoking vertex prov). */
-static bool push_gen(struct clip_build *b, const struct clip_draw *d, struct clip_run *r,
-                     const size_t tri[3], const struct clip_recipe *rc, const bool *centre,
-                     float edge, size_t prov)
+ * attribute, the face coordinates (run r's faces) from the interpolated directions, the
+ * colours from the interpolated lit colours (or, flat, from the provoking vertex prov); the
+ * back colours into *back when two-sided.  The edge flag is the caller's. */
+static void gen_vertex(const struct clip_build *b, const struct clip_draw *d,
+                       const struct clip_run *r, const size_t tri[3],
+                       const struct clip_recipe *rc, const bool *centre, size_t prov,
+                       struct cs_emu_vertex *o, struct cs_emu_vertex *back)
 {
-    bool back = d->lit_back != NULL;
-    struct cs_emu_vertex *o = run_push(r, back);
-    if (!o)
-        return false;
     if (rc->kind == CLIP_V_ORIG) {
         *o = d->v[tri[rc->a]];
     } else {
@@ -186,10 +185,9 @@ static bool push_gen(struct clip_build *b, const struct clip_draw *d, struct cli
         clip_recipe_apply_d(rc, ds, 3, dd);
         clip_face_coords_m(r->proj[k], dd, centre[k], o->tex[b->unit[k]]);
     }
-    o->edge = edge;
-    for (int side = 0; side < 1 + back; side++) {
+    for (int side = 0; side < 1 + (back != NULL); side++) {
         const struct clip_lit *lit = side ? d->lit_back : d->lit_front;
-        struct cs_emu_vertex *t = side ? &r->back[r->n - 1] : o;
+        struct cs_emu_vertex *t = side ? back : o;
         if (side)
             *t = *o;
         if (b->flat) {
@@ -209,7 +207,32 @@ static bool push_gen(struct clip_build *b, const struct clip_draw *d, struct cli
             set_colors(t, &l);
         }
     }
+}
+
+/* Push a copy of a generated vertex (and its back colours) into run r, with edge flag edge. */
+static bool push_copy(struct clip_run *r, const struct cs_emu_vertex *v,
+                      const struct cs_emu_vertex *back, float edge)
+{
+    struct cs_emu_vertex *o = run_push(r, back != NULL);
+    if (!o)
+        return false;
+    *o = *v;
+    o->edge = edge;
+    if (back) {
+        r->back[r->n - 1] = *back;
+        r->back[r->n - 1].edge = edge;
+    }
     return true;
+}
+
+static bool push_gen(struct clip_build *b, const struct clip_draw *d, struct clip_run *r,
+                     const size_t tri[3], const struct clip_recipe *rc, const bool *centre,
+                     float edge, size_t prov)
+{
+    struct cs_emu_vertex v, bk;
+    bool back = d->lit_back != NULL;
+    gen_vertex(b, d, r, tri, rc, centre, prov, &v, back ? &bk : NULL);
+    return push_copy(r, &v, back ? &bk : NULL, edge);
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -253,18 +276,34 @@ static bool uniform_range(const struct clip_build *b, const struct clip_draw *d,
     return uniform(b, d->cls + first, n, face);
 }
 
+/* uniform() for three vertices given by index: the per-vertex strict faces first (one
+ * comparison when all three lie strictly inside the same faces, the common case). */
+static bool uniform_tri(const struct clip_build *b, const struct clip_draw *d, const size_t tri[3],
+                        signed char face[CLIP_MAX_UNITS])
+{
+    if (d->strict) {
+        uint32_t t = d->strict[tri[0]];
+        if (t && d->strict[tri[1]] == t && d->strict[tri[2]] == t) {
+            for (unsigned k = 0; k < b->nunits; k++)
+                face[k] = (signed char)((t >> (3 * k) & 7u) - 1);
+            return true;
+        }
+    }
+    struct clip_vclass c[3] = { d->cls[tri[0]], d->cls[tri[1]], d->cls[tri[2]] };
+    return uniform(b, c, 3, face);
+}
+
 /* One triangle of a decomposed primitive: tri[0..2] in the host's order, boundary[k] the edge
  * flag of edge tri[k] -> tri[k+1] (0 for an internal diagonal), prov the vertex whose colours
  * flat shading gives it (tri[2], except in llvmpipe's quads split along 0-2). */
 static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const size_t tri[3],
                           const unsigned char boundary[3], size_t prov)
 {
-    struct clip_vclass c[3] = { d->cls[tri[0]], d->cls[tri[1]], d->cls[tri[2]] };
     bool centre[CLIP_MAX_UNITS];
     for (unsigned k = 0; k < b->nunits; k++)
         centre[k] = all_zero(b, d, tri, 3, k);
     signed char face[CLIP_MAX_UNITS];
-    bool whole = uniform(b, c, 3, face);
+    bool whole = uniform_tri(b, d, tri, face);
     if (whole && !(b->flat && prov != tri[2])) {
         for (unsigned k = 0; k < b->nunits; k++)
             if (face[k] < 0)
@@ -299,12 +338,18 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
     if (!np)
         return false;
     const struct clip_split *s = &b->split;
+    bool back = d->lit_back != NULL;
     for (size_t p = 0; p < np; p++) {
         const struct clip_piece *pc = &s->piece[p];
         struct clip_run *r = get_run(b, CLIP_CPU, GL_TRIANGLES, pc->face);
-        if (!r)
+        if (!r || !grow((void **)&b->gen, &b->cap_gen, 2 * (size_t)pc->count, sizeof *b->gen))
             return false;
-        /* Fan from the piece's first vertex: edge k of the polygon is (k, k+1). */
+        /* Each polygon vertex once (the fan repeats them), then the fan from the piece's
+         * first vertex: edge k of the polygon is (k, k+1). */
+        struct cs_emu_vertex *gv = b->gen, *gb = b->gen + pc->count;
+        for (unsigned k = 0; k < pc->count; k++)
+            gen_vertex(b, d, r, tri, &s->v[s->poly[pc->first + k]], centre, prov, &gv[k],
+                       back ? &gb[k] : NULL);
         for (unsigned k = 1; k + 1 < pc->count; k++) {
             unsigned corner[3] = { 0, k, k + 1 };
             for (int j = 0; j < 3; j++) {
@@ -317,7 +362,7 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
                 if (b->point_mode && rc->kind != CLIP_V_ORIG)
                     e = -1;
                 float flag = e >= 0 ? boundary[e] : 0;
-                if (!push_gen(b, d, r, tri, rc, centre, flag, prov))
+                if (!push_copy(r, &gv[at], back ? &gb[at] : NULL, flag))
                     return false;
             }
         }
@@ -391,9 +436,8 @@ static bool tri_p(struct walk *w, size_t a, size_t b, size_t c, unsigned char ea
 {
     size_t t[3] = { a, b, c };
     if (w->mark) {
-        struct clip_vclass cl[3] = { w->d->cls[a], w->d->cls[b], w->d->cls[c] };
         signed char face[CLIP_MAX_UNITS];
-        if (!uniform(w->b, cl, 3, face) || (w->b->flat && prov != c)) {
+        if (!uniform_tri(w->b, w->d, t, face) || (w->b->flat && prov != c)) {
             w->mark[a] = w->mark[b] = w->mark[c] = w->mark[prov] = 1;
             w->count++;
         }

@@ -60,6 +60,8 @@ struct clip_build {
     struct clip_run *pool, *last;
     size_t npool;
     struct clip_split split;
+    struct cs_emu_vertex *gen;        /* a split piece's vertices, generated once each */
+    size_t cap_gen;
 };
 
 /** The draw being built. */
