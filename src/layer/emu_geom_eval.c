@@ -362,7 +362,9 @@ static void mesh2(struct mesh *m, GLenum mode, GLint p1, GLint p2, GLint q1, GLi
 {
     if (mode == GL_FILL) {
         GLenum strip = q1 < q2 ? fill_strip(m->c) : GL_QUAD_STRIP;
-        if (strip == GL_TRIANGLE_STRIP) {
+        GLint render = GL_RENDER;         /* feedback would report the joins' triangles */
+        m->c->host->glGetIntegerv(GL_RENDER_MODE, &render);
+        if (strip == GL_TRIANGLE_STRIP && render == GL_RENDER) {
             mesh2_strip(m, p1, p2, q1, q2);
             return;
         }
