@@ -245,6 +245,12 @@ def gen_dispatch(cmds, names, groups, intercept, out):
         h.write('void cs_dispatch_fill_missing(struct cs_dispatch *d);\n')
         h.write('/* Hand-written (src/layer/log.c): one error line per missing host function. */\n')
         h.write('void cs_missing(const char *name);\n')
+        h.write('/** Stubs that refuse every slot (cs_refuse_in_begin(name); return 0): the base of\n'
+                ' * the tables used between glBegin and glEnd. */\n')
+        h.write('extern const struct cs_dispatch cs_refuse_dispatch;\n')
+        h.write('/* Hand-written (src/layer/emu_begin.c): the INVALID_OPERATION of a command\n'
+                ' * executed between Begin and End. */\n')
+        h.write('void cs_refuse_in_begin(const char *name);\n')
         h.write('/** Our exported function for a GL name (any alias), or NULL if not intercepted. */\n')
         h.write('void *cs_exported_lookup(const char *name);\n')
         h.write('/** Slot index of an intercepted name (any alias), or -1. */\n')
@@ -291,6 +297,18 @@ def gen_dispatch(cmds, names, groups, intercept, out):
         c.write('\nstatic const struct cs_dispatch missing_dispatch = {\n')
         for s in slots:
             c.write('    .%s = missing_%s,\n' % (s, s))
+        c.write('};\n\n')
+        # Refusing entries: commands illegal between Begin and End (GL 1.5, 2.6.3).
+        for s in slots:
+            cmd = cmds[s]
+            body = '    cs_refuse_in_begin("%s");\n' % s
+            if cmd.ret != 'void':
+                body += '    return (%s)0;\n' % cmd.ret
+            c.write('static %s GLAPIENTRY refuse_%s(%s)\n{\n%s}\n'
+                    % (cmd.ret, s, cmd.proto_params(), body))
+        c.write('\nconst struct cs_dispatch cs_refuse_dispatch = {\n')
+        for s in slots:
+            c.write('    .%s = refuse_%s,\n' % (s, s))
         c.write('};\n\n')
         c.write('\nconst struct cs_dispatch cs_lazy_dispatch = {\n')
         for s in slots:

@@ -132,6 +132,8 @@ struct cs_geom {
     void *slot_hook[CS_GEOM_SLOTS];
     void *slot_saved[CS_GEOM_SLOTS];
 
+    struct cs_geom_begin_tables *begin_tables;   /* emu_begin.c */
+
     /* display lists */
     struct cs_geom_rec *rec;
     struct cs_geom_share *lists;
@@ -207,6 +209,9 @@ void cs_geom_eval_free(struct cs_geom *g);
 /* ---- emu_lists.c: display lists ---- */
 
 void cs_geom_lists_install(struct cs_context *c, struct cs_dispatch *d);
+/* ---- emu_begin.c: what is refused between glBegin and glEnd (installed last) ---- */
+void cs_geom_begin_install(struct cs_context *c, struct cs_dispatch *d);
+void cs_geom_begin_fini(struct cs_context *c, struct cs_geom *g);
 void cs_geom_lists_fini(struct cs_context *c, struct cs_geom *g);
 /** While compiling: record one stream command (and its host call has been forwarded). */
 void cs_geom_rec_op(struct cs_context *c, struct cs_geom *g, const struct cs_gop *op);

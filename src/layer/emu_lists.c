@@ -511,6 +511,12 @@ static void exec_geom(struct cs_context *c, struct cs_geom *g, const struct item
 
 static void exec_item(struct cs_context *c, struct cs_geom *g, const struct item *it)
 {
+    /* A list called between Begin and End: each command in it meets the rule of 2.6.3 (the
+     * host's segments meet the host's own check, emu_begin.c keeps it inside a Begin). */
+    if (g->in_begin != GB_NONE && (it->kind == IT_OP || it->kind == IT_LIST_BASE)) {
+        cs_set_error(c, GL_INVALID_OPERATION, "a list command between glBegin and glEnd");
+        return;
+    }
     switch (it->kind) {
     case IT_SEGMENT: exec_segment(c, g, it); break;
     case IT_GEOM: exec_geom(c, g, it); break;
@@ -659,9 +665,14 @@ static void GLAPIENTRY h_glEndList(void)
 static void GLAPIENTRY h_glCallList(GLuint list)
 {
     HOOK_CTX;
+    /* Mesa (as the host the layer stands in for) refuses glCallList(0) as it executes it:
+     * INVALID_VALUE, also between Begin and End and under COMPILE_AND_EXECUTE; a compiled
+     * CallList(0) is silently nothing when its list is called. */
+    if (!list && (!g->rec || g->rec->mode == GL_COMPILE_AND_EXECUTE))
+        cs_set_error(c, GL_INVALID_VALUE, "glCallList(0)");
     if (g->rec)
         rec_item(c, g, &(struct item){ .kind = IT_CALL, .name = list });
-    else
+    else if (list)
         exec_list(c, g, list);
 }
 
@@ -813,10 +824,12 @@ void cs_geom_lists_install(struct cs_context *c, struct cs_dispatch *d)
     HOOK(glDeleteLists);
     HOOK(glIsList);
 #undef HOOK
+    cs_geom_begin_install(c, d);
 }
 
 void cs_geom_lists_fini(struct cs_context *c, struct cs_geom *g)
 {
+    cs_geom_begin_fini(c, g);
     struct cs_geom_rec *r = g->rec;
     if (r) {
         body_free(c, r->body, false);
