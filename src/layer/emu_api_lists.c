@@ -421,6 +421,16 @@ static bool recorded_target(GLenum target)
     return k != EMU_NOT_CUBE && k != EMU_CUBE_PROXY;
 }
 
+/* GL 1.5, 5.4: only TexImage* with a proxy target "are not compiled into the display list
+ * but are executed immediately".  CopyTexImage2D and CopyTexSubImage2D take no proxy: a cube
+ * proxy there is compiled like any other cube enum, its INVALID_ENUM comes when the list is
+ * called (as on the host). */
+static bool recorded_copy_target(GLenum target)
+{
+    int face;
+    return emu_cube_enum_of(target, &face) != EMU_NOT_CUBE;
+}
+
 static void GLAPIENTRY rec_glTexImage2D(GLenum target, GLint level, GLint ifmt, GLsizei w,
                                         GLsizei h, GLint border, GLenum format, GLenum type,
                                         const void *pixels)
@@ -457,7 +467,7 @@ static void GLAPIENTRY rec_glCopyTexImage2D(GLenum target, GLint level, GLenum i
                                             GLint y, GLsizei w, GLsizei h, GLint border)
 {
     struct cs_context *c = cs_ctx();
-    if (!compiling(c) || !recorded_target(target)) {
+    if (!compiling(c) || !recorded_copy_target(target)) {
         NOW(c)->glCopyTexImage2D(target, level, ifmt, x, y, w, h, border);
         return;
     }
@@ -470,7 +480,7 @@ static void GLAPIENTRY rec_glCopyTexSubImage2D(GLenum target, GLint level, GLint
                                                GLint x, GLint y, GLsizei w, GLsizei h)
 {
     struct cs_context *c = cs_ctx();
-    if (!compiling(c) || !recorded_target(target)) {
+    if (!compiling(c) || !recorded_copy_target(target)) {
         NOW(c)->glCopyTexSubImage2D(target, level, xoff, yoff, x, y, w, h);
         return;
     }
