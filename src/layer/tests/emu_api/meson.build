@@ -41,3 +41,9 @@ if apitrace.found() and fs.exists(egltrace)
     depends : [emutest_lib, cubeshim_lib, emu_api_diff_egl], env : env, suite : 'emu_api',
     timeout : 180)
 endif
+
+# What is refused between glBegin and glEnd (the host's own Begin, and an emulated one), list
+# names, compiled errors: the transcript of emu_api_begin.c through run_diff.sh.
+emu_api_begin = executable('emu_api_begin', 'emu_api_begin.c', dependencies : [osmesa_dep])
+test('emu_api_begin', run_diff, args : [emu_api_begin.full_path()],
+  depends : [emutest_lib, cubeshim_lib, emu_api_begin], env : env, suite : 'emu_api', timeout : 60)
