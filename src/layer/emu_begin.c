@@ -23,6 +23,10 @@
  *     vertex commands are the layer's), so the host refuses them itself, with its own errors.
  *     It is closed around the layer's own work (glArrayElement, glEvalCoord and glEvalPoint
  *     read host state; glEnd draws).
+ * While a list is compiled, between a compiled glBegin and its glEnd, the commands that are
+ * compiled (not the queries and the others 5.4 executes at once) are refused as Mesa does: the
+ * list gets an INVALID_OPERATION for when it is called (and at once under
+ * COMPILE_AND_EXECUTE), the command is dropped.
  */
 #include "emu_geom.h"
 
@@ -32,16 +36,23 @@
 struct cs_geom_begin_tables {
     struct cs_dispatch host;       /* in_begin == GB_HOST */
     struct cs_dispatch capture;    /* in_begin == GB_CAPTURE */
+    struct cs_dispatch compile;    /* compiling, inside a compiled glBegin */
     bool host_open;                /* our empty host glBegin(GL_POINTS) is open */
     CS_PFN_glBegin begin;          /* the hooks wrapped here */
     CS_PFN_glEnd end;
     CS_PFN_glCallList call_list;
     CS_PFN_glCallLists call_lists;
+    CS_PFN_glEndList end_list;
 };
 
 void cs_refuse_in_begin(const char *name)
 {
-    cs_set_error(cs_ctx(), GL_INVALID_OPERATION, name);
+    struct cs_context *c = cs_ctx();
+    struct cs_geom *g = cs_geom(c);
+    if (g && cs_geom_rec_in_begin(g))
+        cs_geom_rec_refuse(c, g, name);
+    else
+        cs_set_error(c, GL_INVALID_OPERATION, name);
 }
 
 /* The spec's list above, as command names: a family's name followed only by size, type and
@@ -66,6 +77,24 @@ static bool allowed_in_begin(const char *name)
     return false;
 }
 
+/* 5.4: the commands not compiled into display lists but executed at once, among those the
+ * layer intercepts (queries, names, client state; framebuffer objects, GL 3.0). */
+static bool executed_at_once(const char *name)
+{
+    static const char *const prefix[] = { "glGet", "glIs", "glGen", "glDelete", "glFramebuffer" };
+    static const char *const single[] = {
+        "glClientActiveTexture", "glPushClientAttrib", "glPopClientAttrib",
+        "glAreTexturesResident", "glNewList", "glEndList",
+    };
+    for (size_t i = 0; i < sizeof single / sizeof single[0]; i++)
+        if (!strcmp(name, single[i]))
+            return true;
+    for (size_t i = 0; i < sizeof prefix / sizeof prefix[0]; i++)
+        if (!strncmp(name, prefix[i], strlen(prefix[i])))
+            return true;
+    return false;
+}
+
 /* ---------------------------------------------------------------------------------------- */
 /* Following the program's Begin/End */
 
@@ -81,6 +110,10 @@ static void host_close(struct cs_context *c, struct cs_geom_begin_tables *t)
 static void sync(struct cs_context *c, struct cs_geom *g)
 {
     struct cs_geom_begin_tables *t = g->begin_tables;
+    if (g->rec) {
+        cs_cur = cs_geom_rec_in_begin(g) ? &t->compile : &c->dispatch;
+        return;
+    }
     if (g->in_begin == GB_CAPTURE) {
         if (!t->host_open) {
             t->host_open = true;
@@ -117,6 +150,13 @@ static void GLAPIENTRY w_glCallList(GLuint list)
 {
     HOOK_CTX;
     g->begin_tables->call_list(list);
+    sync(c, g);
+}
+
+static void GLAPIENTRY w_glEndList(void)
+{
+    HOOK_CTX;
+    g->begin_tables->end_list();
     sync(c, g);
 }
 
@@ -176,6 +216,18 @@ static void build_tables(struct cs_geom *g, struct cs_geom_begin_tables *t,
     PAUSE(glEvalCoord2f); PAUSE(glEvalCoord2fv); PAUSE(glEvalCoord2d); PAUSE(glEvalCoord2dv);
     PAUSE(glEvalPoint1); PAUSE(glEvalPoint2);
 #undef PAUSE
+    /* Compiling: the recording hooks (the capture's slots), what executes at once as it is. */
+    t->compile = t->capture;
+    void **comp = (void **)&t->compile;
+    for (int i = 0; i < CS_DISPATCH_COUNT; i++)
+        if (executed_at_once(cs_dispatch_names[i]) ||
+            (allowed_in_begin(cs_dispatch_names[i]) && comp[i] != refuse[i]))
+            comp[i] = out[i];
+    for (unsigned k = 0; k < g->nslots; k++) {
+        size_t i = g->slot_off[k] / sizeof(void *);
+        if (i < CS_DISPATCH_COUNT && allowed_in_begin(cs_dispatch_names[i]))
+            comp[i] = g->slot_hook[k];
+    }
 }
 
 void cs_geom_begin_install(struct cs_context *c, struct cs_dispatch *d)
@@ -187,12 +239,13 @@ void cs_geom_begin_install(struct cs_context *c, struct cs_dispatch *d)
                       "checked");
         return;
     }
-    if (!d->glBegin || !d->glEnd || !d->glCallList || !d->glCallLists)
+    if (!d->glBegin || !d->glEnd || !d->glCallList || !d->glCallLists || !d->glEndList)
         return;
     /* Wrap once (an attach again finds our wrappers in place when nothing re-hooked them). */
     if (d->glBegin != w_glBegin) { t->begin = d->glBegin; d->glBegin = w_glBegin; }
     if (d->glEnd != w_glEnd) { t->end = d->glEnd; d->glEnd = w_glEnd; }
     if (d->glCallList != w_glCallList) { t->call_list = d->glCallList; d->glCallList = w_glCallList; }
+    if (d->glEndList != w_glEndList) { t->end_list = d->glEndList; d->glEndList = w_glEndList; }
     if (d->glCallLists != w_glCallLists) {
         t->call_lists = d->glCallLists;
         d->glCallLists = w_glCallLists;

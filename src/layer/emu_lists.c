@@ -43,6 +43,7 @@ struct item {
     GLuint name;                   /* CALL, LIST_BASE */
     GLuint *names;                 /* CALLS */
     GLsizei count;
+    GLenum error;                  /* GEOM: a command refused inside its glBegin (emu_begin.c) */
 };
 
 struct body {
@@ -353,6 +354,22 @@ void cs_geom_rec_op(struct cs_context *c, struct cs_geom *g, const struct cs_gop
     }
 }
 
+bool cs_geom_rec_in_begin(const struct cs_geom *g)
+{
+    return g->rec && g->rec->in_begin;
+}
+
+/* Mesa compiles a command refused between a compiled glBegin and glEnd as an error of the
+ * list (raised when it is called; at once too under COMPILE_AND_EXECUTE), not the command. */
+void cs_geom_rec_refuse(struct cs_context *c, struct cs_geom *g, const char *name)
+{
+    struct cs_geom_rec *r = g->rec;
+    if (r->item_open && !r->item.error)
+        r->item.error = GL_INVALID_OPERATION;
+    if (r->mode == GL_COMPILE_AND_EXECUTE)
+        cs_set_error(c, GL_INVALID_OPERATION, name);
+}
+
 /* After a recorded glEnd has been forwarded: the item is complete. */
 void cs_geom_rec_forwarded(struct cs_context *c, struct cs_geom *g)
 {
@@ -519,7 +536,11 @@ static void exec_item(struct cs_context *c, struct cs_geom *g, const struct item
     }
     switch (it->kind) {
     case IT_SEGMENT: exec_segment(c, g, it); break;
-    case IT_GEOM: exec_geom(c, g, it); break;
+    case IT_GEOM:
+        if (it->error)
+            cs_set_error(c, it->error, "a command compiled between glBegin and glEnd");
+        exec_geom(c, g, it);
+        break;
     case IT_OP: it->op->exec(c, it->op); break;
     case IT_CALL: exec_list(c, g, it->name); break;
     case IT_CALLS:
@@ -551,7 +572,7 @@ static void make_flat(struct cs_context *c, struct body *b)
     b->leaves = -1;
     for (size_t i = 0; i < b->n; i++) {
         const struct item *it = &b->items[i];
-        if (it->kind != IT_SEGMENT && it->kind != IT_GEOM)
+        if ((it->kind != IT_SEGMENT && it->kind != IT_GEOM) || it->error)
             return;
         b->draws = b->draws || (it->kind == IT_GEOM && it->starts_draw);
         if (it->kind == IT_GEOM && it->leaves >= 0)
