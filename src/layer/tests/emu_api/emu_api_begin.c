@@ -249,9 +249,9 @@ static void arrays_and_eval(void)
     expect_val("lighting after it", glIsEnabled(GL_LIGHTING), GL_FALSE);
 }
 
-static void run_scene(const char *name, bool cube)
+/* "host": nothing to emulate; "cube": a complete cube map with REFLECTION_MAP texgen. */
+static void run_scene_setup(bool cube)
 {
-    scene = name;
     if (cube) {
         glEnable(GL_TEXTURE_CUBE_MAP);
         for (GLenum c = GL_S; c <= GL_R; c++) {
@@ -260,13 +260,24 @@ static void run_scene(const char *name, bool cube)
         }
     }
     errors("scene set-up", GL_NO_ERROR);
-    refused();
-    queries_and_lists();
-    arrays_and_eval();
+}
+
+static void run_scene_reset(void)
+{
     glDisable(GL_TEXTURE_CUBE_MAP);
     for (GLenum c = GL_S; c <= GL_R; c++)
         glDisable(GL_TEXTURE_GEN_S + (c - GL_S));
     drain();
+}
+
+static void run_scene(const char *name, bool cube)
+{
+    scene = name;
+    run_scene_setup(cube);
+    refused();
+    queries_and_lists();
+    arrays_and_eval();
+    run_scene_reset();
 }
 
 /* ---------------------------------------------------------------------------------------- */
@@ -293,6 +304,37 @@ static void lists(void)
     errors("that list called", GL_INVALID_ENUM);
     glCopyTexImage2D(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_RGBA, 0, 0, 4, 4, 0);
     errors("CopyTexImage2D(PROXY_CUBE_MAP)", GL_INVALID_ENUM);
+}
+
+/* Inside a compiled glBegin: the host (Mesa) drops a compiled command and makes it an error
+ * of the list instead, raised when the list is called (and at once under COMPILE_AND_EXECUTE);
+ * what 5.4 executes at once (queries) runs as usual.  Compared with the host only: the spec
+ * leaves open when the error of a list's command inside Begin shows. */
+static void compiled(bool cube)
+{
+    run_scene_setup(cube);
+    glNewList(70, GL_COMPILE);
+    triangle_with(b_bind);
+    triangle_with(b_scale);
+    errors_shown("glBindTexture, glScalef in a compiled Begin");
+    sentinel[0] = -777;
+    triangle_with(b_get);
+    errors_shown("glGetIntegerv in a compiled Begin");
+    show("what it wrote", sentinel[0]);
+    glEndList();
+    glCallList(70);
+    errors_shown("that list called");
+    show("cube binding after it", geti(GL_TEXTURE_BINDING_CUBE_MAP));
+    show("modelview[0] after it", (long long)modelview0());
+    glNewList(71, GL_COMPILE_AND_EXECUTE);
+    triangle_with(b_active);
+    errors_shown("glActiveTexture in a COMPILE_AND_EXECUTE Begin");
+    glEndList();
+    show("active texture after it", geti(GL_ACTIVE_TEXTURE));
+    glCallList(71);
+    errors_shown("that list called");
+    show("active texture after it", geti(GL_ACTIVE_TEXTURE));
+    run_scene_reset();
 }
 
 int main(void)
@@ -332,6 +374,10 @@ int main(void)
     run_scene("host", false);
     run_scene("cube", true);
     lists();
+    scene = "compiled, host";
+    compiled(false);
+    scene = "compiled, cube";
+    compiled(true);
     printf("%d spec failures\n", failures);
     OSMesaDestroyContext(ctx);
     return failures ? 1 : 0;
