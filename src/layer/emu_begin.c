@@ -145,10 +145,12 @@ static void GLAPIENTRY w_glEnd(void)
     sync(c, g);
 }
 
-/* A list may open a Begin (or close one) for the program. */
+/* A list may open a Begin (or close one, and draw: the host's Begin is closed meanwhile, and
+ * opened around each host segment the list runs inside the capture, cs_geom_host_begin_hold). */
 static void GLAPIENTRY w_glCallList(GLuint list)
 {
     HOOK_CTX;
+    host_close(c, g->begin_tables);
     g->begin_tables->call_list(list);
     sync(c, g);
 }
@@ -163,8 +165,21 @@ static void GLAPIENTRY w_glEndList(void)
 static void GLAPIENTRY w_glCallLists(GLsizei n, GLenum type, const void *lists)
 {
     HOOK_CTX;
+    host_close(c, g->begin_tables);
     g->begin_tables->call_lists(n, type, lists);
     sync(c, g);
+}
+
+void cs_geom_host_begin_hold(struct cs_context *c, struct cs_geom *g, bool on)
+{
+    struct cs_geom_begin_tables *t = g->begin_tables;
+    if (!t || t->host_open == on)
+        return;
+    t->host_open = on;
+    if (on)
+        c->host->glBegin(GL_POINTS);
+    else
+        c->host->glEnd();
 }
 
 /* glGetError is not allowed either: Mesa answers 0 and records INVALID_OPERATION. */

@@ -212,6 +212,9 @@ void cs_geom_lists_install(struct cs_context *c, struct cs_dispatch *d);
 /* ---- emu_begin.c: what is refused between glBegin and glEnd (installed last) ---- */
 void cs_geom_begin_install(struct cs_context *c, struct cs_dispatch *d);
 void cs_geom_begin_fini(struct cs_context *c, struct cs_geom *g);
+/** Keep the host inside an empty glBegin of its own (on) or not: what it runs meanwhile meets
+ * its own Begin/End check (a list's host segment called inside a capture). */
+void cs_geom_host_begin_hold(struct cs_context *c, struct cs_geom *g, bool on);
 /* emu_lists.c, for emu_begin.c: a compiled glBegin is open; a command refused there. */
 bool cs_geom_rec_in_begin(const struct cs_geom *g);
 void cs_geom_rec_refuse(struct cs_context *c, struct cs_geom *g, const char *name);

@@ -473,8 +473,11 @@ static void exec_list(struct cs_context *c, struct cs_geom *g, GLuint name);
 
 static void exec_segment(struct cs_context *c, struct cs_geom *g, const struct item *it)
 {
+    bool capture = g->in_begin == GB_CAPTURE;
+    cs_geom_host_begin_hold(c, g, capture);     /* 2.6.3 applies to what the segment holds */
     c->host->glCallList(it->host);
-    if (g->in_begin != GB_CAPTURE || !it->sum)
+    cs_geom_host_begin_hold(c, g, false);
+    if (!capture || !it->sum)
         return;
     /* Called between an emulated glBegin and glEnd: what the segment set is current for the
      * capture too. */

@@ -9,6 +9,6 @@ layer_sources += files('emu.c', 'emu_api.c', 'emu_api_image.c', 'emu_api_lists.c
                        'emu_api_param.c', 'emu_plan.c')
 
 # The front end's geometry half (emu-geom): immediate mode, arrays, evaluators, lists, emission.
-emu_geom_sources = files('emu_begin.c', 'emu_bezier.c', 'emu_emit.c', 'emu_geom.c', 'emu_geom_arrays.c',
-                         'emu_geom_eval.c', 'emu_lists.c')
+emu_geom_sources = files('emu_begin.c', 'emu_bezier.c', 'emu_emit.c', 'emu_geom.c',
+                         'emu_geom_arrays.c', 'emu_geom_eval.c', 'emu_lists.c')
 layer_sources += emu_geom_sources

@@ -18,12 +18,17 @@ int main(void)
     GLuint names[1] = { 1 };
 
     /* 2.6.3: "Begin ... INVALID_OPERATION if called between Begin and End"; "End ... without a
-     * corresponding Begin"; an invalid mode is INVALID_ENUM. */
+     * corresponding Begin"; an invalid mode is INVALID_ENUM.  GetError is not one of the
+     * commands allowed between Begin and End either (its reference page: "INVALID_OPERATION
+     * ... In this case, glGetError returns 0"): errors are read after End. */
+    glBegin(GL_TRIANGLES);
+    GEOM_EXPECT(glGetError() == GL_NO_ERROR);
+    glEnd();
+    GEOM_ERROR(GL_INVALID_OPERATION);
     glBegin(GL_TRIANGLES);
     glBegin(GL_POINTS);
-    GEOM_ERROR(GL_INVALID_OPERATION);
     glEnd();
-    GEOM_ERROR(GL_NO_ERROR);
+    GEOM_ERROR(GL_INVALID_OPERATION);
     glEnd();
     GEOM_ERROR(GL_INVALID_OPERATION);
     glBegin(0x1234);
@@ -37,19 +42,33 @@ int main(void)
     glEnableClientState(GL_VERTEX_ARRAY);
     glBegin(GL_POINTS);
     glDrawArrays(GL_POINTS, 0, 1);
+    glEnd();
     GEOM_ERROR(GL_INVALID_OPERATION);
+    glBegin(GL_POINTS);
     glRectf(0, 0, 1, 1);
+    glEnd();
     GEOM_ERROR(GL_INVALID_OPERATION);
+    glBegin(GL_POINTS);
     glNewList(5, GL_COMPILE);
+    glEnd();
     GEOM_ERROR(GL_INVALID_OPERATION);
+    glBegin(GL_POINTS);
     GEOM_EXPECT(glGenLists(1) == 0);
+    glEnd();
     GEOM_ERROR(GL_INVALID_OPERATION);
+    glBegin(GL_POINTS);
     GEOM_EXPECT(!glIsList(1));
+    glEnd();
     GEOM_ERROR(GL_INVALID_OPERATION);
+    glBegin(GL_POINTS);
     glDeleteLists(1, 1);
+    glEnd();
     GEOM_ERROR(GL_INVALID_OPERATION);
+    glBegin(GL_POINTS);
     glEvalMesh1(GL_LINE, 0, 1);
+    glEnd();
     GEOM_ERROR(GL_INVALID_OPERATION);
+    glBegin(GL_POINTS);
     glCallList(1);
     glVertex2f(0, 0);
     glEnd();
@@ -58,9 +77,8 @@ int main(void)
     /* 2.14.2: Material's pname must be one of the material properties. */
     glBegin(GL_POINTS);
     glMaterialfv(GL_FRONT, 0x1234, v);
-    GEOM_ERROR(GL_INVALID_ENUM);
     glEnd();
-    GEOM_ERROR(GL_NO_ERROR);
+    GEOM_ERROR(GL_INVALID_ENUM);
 
     /* 2.8: "INVALID_ENUM if mode is not one of the ten primitive types"; "INVALID_VALUE if
      * count is negative"; DrawElements' type must be UNSIGNED_BYTE, _SHORT or _INT;
