@@ -130,10 +130,20 @@ static void sync(struct cs_context *c, struct cs_geom *g)
 
 #define HOOK_CTX struct cs_context *c = cs_ctx(); struct cs_geom *g = cs_geom(c)
 
+/* The modes a host glBegin may accept (2.6.1; GL 3.2 adjacency, GL 4.0 patches). */
+static bool begin_mode(GLenum mode)
+{
+    return mode <= GL_POLYGON || mode == GL_PATCHES ||
+           (mode >= GL_LINES_ADJACENCY && mode <= GL_TRIANGLE_STRIP_ADJACENCY);
+}
+
 static void GLAPIENTRY w_glBegin(GLenum mode)
 {
     HOOK_CTX;
     g->begin_tables->begin(mode);
+    /* A mode the host refused (INVALID_ENUM) opened nothing. */
+    if (g->in_begin == GB_HOST && !begin_mode(mode))
+        g->in_begin = GB_NONE;
     sync(c, g);
 }
 

@@ -283,6 +283,22 @@ static void run_scene(const char *name, bool cube)
 /* ---------------------------------------------------------------------------------------- */
 /* List names and compiled errors */
 
+/* 2.6.1: a Begin with a mode that is not a primitive type is INVALID_ENUM and opens nothing:
+ * what follows is outside Begin/End. */
+static void invalid_begin(void)
+{
+    scene = "invalid mode";
+    glBegin(0x1234);
+    errors("glBegin(0x1234)", GL_INVALID_ENUM);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    errors("glEnable(CUBE_MAP) after it", GL_NO_ERROR);
+    expect_val("cube enable after it", glIsEnabled(GL_TEXTURE_CUBE_MAP), GL_TRUE);
+    glEnd();
+    errors("glEnd after it", GL_INVALID_OPERATION);
+    glDisable(GL_TEXTURE_CUBE_MAP);
+    drain();
+}
+
 static void lists(void)
 {
     scene = "lists";
@@ -374,6 +390,7 @@ int main(void)
     run_scene("host", false);
     run_scene("cube", true);
     lists();
+    invalid_begin();
     scene = "compiled, host";
     compiled(false);
     scene = "compiled, cube";
