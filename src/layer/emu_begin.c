@@ -234,13 +234,18 @@ static void build_tables(struct cs_geom *g, struct cs_geom_begin_tables *t,
         if (i < CS_DISPATCH_COUNT && allowed_in_begin(cs_dispatch_names[i]))
             cap[i] = g->slot_hook[k];
     }
-#define PAUSE(name) do { if (cap[offsetof(struct cs_dispatch, name) / sizeof(void *)] != refuse[ \
-        offsetof(struct cs_dispatch, name) / sizeof(void *)]) t->capture.name = paused_##name; } while (0)
+#define SLOT(name) (offsetof(struct cs_dispatch, name) / sizeof(void *))
+#define PAUSE(name)                                                                           \
+    do {                                                                                      \
+        if (cap[SLOT(name)] != refuse[SLOT(name)])                                            \
+            t->capture.name = paused_##name;                                                  \
+    } while (0)
     PAUSE(glArrayElement);
     PAUSE(glEvalCoord1f); PAUSE(glEvalCoord1fv); PAUSE(glEvalCoord1d); PAUSE(glEvalCoord1dv);
     PAUSE(glEvalCoord2f); PAUSE(glEvalCoord2fv); PAUSE(glEvalCoord2d); PAUSE(glEvalCoord2dv);
     PAUSE(glEvalPoint1); PAUSE(glEvalPoint2);
 #undef PAUSE
+#undef SLOT
     /* Compiling: the recording hooks (the capture's slots), what executes at once as it is. */
     t->compile = t->capture;
     void **comp = (void **)&t->compile;
@@ -269,7 +274,10 @@ void cs_geom_begin_install(struct cs_context *c, struct cs_dispatch *d)
     /* Wrap once (an attach again finds our wrappers in place when nothing re-hooked them). */
     if (d->glBegin != w_glBegin) { t->begin = d->glBegin; d->glBegin = w_glBegin; }
     if (d->glEnd != w_glEnd) { t->end = d->glEnd; d->glEnd = w_glEnd; }
-    if (d->glCallList != w_glCallList) { t->call_list = d->glCallList; d->glCallList = w_glCallList; }
+    if (d->glCallList != w_glCallList) {
+        t->call_list = d->glCallList;
+        d->glCallList = w_glCallList;
+    }
     if (d->glEndList != w_glEndList) { t->end_list = d->glEndList; d->glEndList = w_glEndList; }
     if (d->glCallLists != w_glCallLists) {
         t->call_lists = d->glCallLists;

@@ -111,7 +111,10 @@ static void b_enable_cube(void) { glEnable(GL_TEXTURE_CUBE_MAP); }
 static void b_disable_cube(void) { glDisable(GL_TEXTURE_CUBE_MAP); }
 static void b_lighting(void) { glEnable(GL_LIGHTING); }
 static void b_bind(void) { glBindTexture(GL_TEXTURE_CUBE_MAP, 7); }
-static void b_param(void) { glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST); }
+static void b_param(void)
+{
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+}
 static void b_texgen(void) { glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR); }
 static void b_get(void) { glGetIntegerv(GL_TEXTURE_BINDING_CUBE_MAP, sentinel); }
 static void b_active(void) { p_glActiveTexture(GL_TEXTURE1); }
