@@ -43,6 +43,7 @@ struct item {
     GLuint name;                   /* CALL, LIST_BASE */
     GLuint *names;                 /* CALLS */
     GLsizei count;
+    GLenum error;                  /* GEOM: a command refused inside its glBegin (emu_begin.c) */
 };
 
 struct body {
@@ -353,6 +354,22 @@ void cs_geom_rec_op(struct cs_context *c, struct cs_geom *g, const struct cs_gop
     }
 }
 
+bool cs_geom_rec_in_begin(const struct cs_geom *g)
+{
+    return g->rec && g->rec->in_begin;
+}
+
+/* Mesa compiles a command refused between a compiled glBegin and glEnd as an error of the
+ * list (raised when it is called; at once too under COMPILE_AND_EXECUTE), not the command. */
+void cs_geom_rec_refuse(struct cs_context *c, struct cs_geom *g, const char *name)
+{
+    struct cs_geom_rec *r = g->rec;
+    if (r->item_open && !r->item.error)
+        r->item.error = GL_INVALID_OPERATION;
+    if (r->mode == GL_COMPILE_AND_EXECUTE)
+        cs_set_error(c, GL_INVALID_OPERATION, name);
+}
+
 /* After a recorded glEnd has been forwarded: the item is complete. */
 void cs_geom_rec_forwarded(struct cs_context *c, struct cs_geom *g)
 {
@@ -456,8 +473,11 @@ static void exec_list(struct cs_context *c, struct cs_geom *g, GLuint name);
 
 static void exec_segment(struct cs_context *c, struct cs_geom *g, const struct item *it)
 {
+    bool capture = g->in_begin == GB_CAPTURE;
+    cs_geom_host_begin_hold(c, g, capture);     /* 2.6.3 applies to what the segment holds */
     c->host->glCallList(it->host);
-    if (g->in_begin != GB_CAPTURE || !it->sum)
+    cs_geom_host_begin_hold(c, g, false);
+    if (!capture || !it->sum)
         return;
     /* Called between an emulated glBegin and glEnd: what the segment set is current for the
      * capture too. */
@@ -511,9 +531,19 @@ static void exec_geom(struct cs_context *c, struct cs_geom *g, const struct item
 
 static void exec_item(struct cs_context *c, struct cs_geom *g, const struct item *it)
 {
+    /* A list called between Begin and End: each command in it meets the rule of 2.6.3 (the
+     * host's segments meet the host's own check, emu_begin.c keeps it inside a Begin). */
+    if (g->in_begin != GB_NONE && (it->kind == IT_OP || it->kind == IT_LIST_BASE)) {
+        cs_set_error(c, GL_INVALID_OPERATION, "a list command between glBegin and glEnd");
+        return;
+    }
     switch (it->kind) {
     case IT_SEGMENT: exec_segment(c, g, it); break;
-    case IT_GEOM: exec_geom(c, g, it); break;
+    case IT_GEOM:
+        if (it->error)
+            cs_set_error(c, it->error, "a command compiled between glBegin and glEnd");
+        exec_geom(c, g, it);
+        break;
     case IT_OP: it->op->exec(c, it->op); break;
     case IT_CALL: exec_list(c, g, it->name); break;
     case IT_CALLS:
@@ -545,7 +575,7 @@ static void make_flat(struct cs_context *c, struct body *b)
     b->leaves = -1;
     for (size_t i = 0; i < b->n; i++) {
         const struct item *it = &b->items[i];
-        if (it->kind != IT_SEGMENT && it->kind != IT_GEOM)
+        if ((it->kind != IT_SEGMENT && it->kind != IT_GEOM) || it->error)
             return;
         b->draws = b->draws || (it->kind == IT_GEOM && it->starts_draw);
         if (it->kind == IT_GEOM && it->leaves >= 0)
@@ -659,9 +689,14 @@ static void GLAPIENTRY h_glEndList(void)
 static void GLAPIENTRY h_glCallList(GLuint list)
 {
     HOOK_CTX;
+    /* Mesa (as the host the layer stands in for) refuses glCallList(0) as it executes it:
+     * INVALID_VALUE, also between Begin and End and under COMPILE_AND_EXECUTE; a compiled
+     * CallList(0) is silently nothing when its list is called. */
+    if (!list && (!g->rec || g->rec->mode == GL_COMPILE_AND_EXECUTE))
+        cs_set_error(c, GL_INVALID_VALUE, "glCallList(0)");
     if (g->rec)
         rec_item(c, g, &(struct item){ .kind = IT_CALL, .name = list });
-    else
+    else if (list)
         exec_list(c, g, list);
 }
 
@@ -813,10 +848,12 @@ void cs_geom_lists_install(struct cs_context *c, struct cs_dispatch *d)
     HOOK(glDeleteLists);
     HOOK(glIsList);
 #undef HOOK
+    cs_geom_begin_install(c, d);
 }
 
 void cs_geom_lists_fini(struct cs_context *c, struct cs_geom *g)
 {
+    cs_geom_begin_fini(c, g);
     struct cs_geom_rec *r = g->rec;
     if (r) {
         body_free(c, r->body, false);
