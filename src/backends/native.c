@@ -50,7 +50,8 @@ struct native {
         unsigned q_units;           /* units where incoming q <= 0 may be replaced */
         unsigned q_touched;         /* units whose current q was replaced inside Begin/End */
         GLfloat last_tc[CS_MAX_UNITS][4];
-    } fix;
+    } fix, segment;                 /* glBegin..glEnd; a display list's drawing segment */
+    bool wrapping_for_list;         /* wrapping only to see the draws of a list compiled */
 };
 
 static struct native *nat(struct cs_context *c) { return c->backend_data; }
@@ -170,11 +171,16 @@ static void unfix_q(struct cs_context *c, struct fix *f)
         load_matrices(c, f->matrix_units, false);
 }
 
-/* A draw inside glNewList is compiled, not executed: leave it (and the list) alone. */
+/* A draw inside glNewList is compiled, not executed: it only starts a drawing segment of the
+ * list (track.c).  Between Begin and End (glCallList there) nothing can be corrected. */
 static void draw_begin(struct cs_context *c, struct fix *f)
 {
     memset(f, 0, offsetof(struct fix, last_tc));
-    if (!c->st.cube_units || c->st.compiling)
+    if (__builtin_expect(c->st.compiling != NULL, 0)) {
+        cs_track_segment(c, CS_SEG_DRAW);
+        return;
+    }
+    if (!c->st.cube_units || c->st.in_begin)
         return;
     unsigned off = incomplete_units(c);
     unsigned cubes = cube_enabled_units(&c->st) & ~off;
@@ -227,25 +233,36 @@ static void draw_end(struct cs_context *c, struct fix *f)
 
 DRAW_SLOTS(WRAP)
 
-/* A display list may change matrices and the matrix mode inside: relearn after it. */
+/* A display list runs segment by segment (track.c): each drawing segment is corrected for the
+ * state the list's earlier segments left.  A list may change matrices and the matrix mode
+ * anywhere: relearn before each drawing segment and after the list. */
+static void around_segment(struct cs_context *c, bool before)
+{
+    struct native *n = nat(c);
+    if (c->st.in_begin)
+        return;                 /* a list called between Begin and End: vertices only */
+    if (before) {
+        relearn_matrix_state(c);
+        draw_begin(c, &n->segment);
+    } else {
+        draw_end(c, &n->segment);
+    }
+}
+
 static void GLAPIENTRY fix_glCallList(GLuint list)
 {
     struct cs_context *c = cs_ctx();
-    struct fix f;
-    draw_begin(c, &f);
-    nat(c)->base.glCallList(list);
-    draw_end(c, &f);
-    relearn_matrix_state(c);
+    cs_track_call_list_around(c, list, around_segment);
+    if (!c->st.in_begin)
+        relearn_matrix_state(c);
 }
 
 static void GLAPIENTRY fix_glCallLists(GLsizei n, GLenum type, const void *lists)
 {
     struct cs_context *c = cs_ctx();
-    struct fix f;
-    draw_begin(c, &f);
-    nat(c)->base.glCallLists(n, type, lists);
-    draw_end(c, &f);
-    relearn_matrix_state(c);
+    cs_track_call_lists_around(c, n, type, lists, around_segment);
+    if (!c->st.in_begin)
+        relearn_matrix_state(c);
 }
 
 static void GLAPIENTRY fix_glBegin(GLenum mode)
@@ -351,14 +368,18 @@ static void set_matrix_mode(struct cs_context *c, GLenum mode)
 
 /* The host's matrix mode after something we do not follow command by command (a display
  * list, PopAttrib of TRANSFORM_BIT); every texture matrix may have changed too. */
-static void relearn_matrix_state(struct cs_context *c)
+static void learn_matrix_state(struct cs_context *c)
 {
-    if (c->st.compiling && c->st.compile_mode == GL_COMPILE)
-        return;
     GLint mode = GL_MODELVIEW;
     c->host->glGetIntegerv(GL_MATRIX_MODE, &mode);
     nat(c)->tm_known = 0;
     set_matrix_mode(c, (GLenum)mode);
+}
+
+static void relearn_matrix_state(struct cs_context *c)
+{
+    if (!(c->st.compiling && c->st.compile_mode == GL_COMPILE))
+        learn_matrix_state(c);
 }
 
 static void GLAPIENTRY tm_glMatrixMode(GLenum mode)
@@ -377,6 +398,45 @@ static void GLAPIENTRY tm_glPopAttrib(void)
     nat(c)->base.glPopAttrib();
     relearn_matrix_state(c);
 }
+
+/* A list compiled must have its draws seen (they start its drawing segments, track.c), even if
+ * no cube map is enabled yet: wrap while compiling. */
+static void set_wrapping(struct cs_context *c, bool on);
+
+static void GLAPIENTRY list_glNewList(GLuint list, GLenum mode)
+{
+    struct cs_context *c = cs_ctx();
+    struct native *n = nat(c);
+    n->base.glNewList(list, mode);
+    if (c->st.compiling && !n->wrapping) {
+        set_wrapping(c, true);
+        n->wrapping_for_list = true;
+    }
+}
+
+static void GLAPIENTRY list_glEndList(void)
+{
+    struct cs_context *c = cs_ctx();
+    struct native *n = nat(c);
+    n->base.glEndList();
+    if (!c->st.compiling && n->wrapping_for_list && !cube_enabled_units(&c->st))
+        set_wrapping(c, false);
+}
+
+/* While compiling, the host's list may be one of the continuations the program's list is cut
+ * into (track.c): LIST_INDEX is "the name of the display list currently under construction". */
+#define LIST_INDEX_QUERY(suffix, type, value)                                              \
+    static void GLAPIENTRY list_glGet##suffix(GLenum pname, type *v)                       \
+    {                                                                                      \
+        struct cs_context *c = cs_ctx();                                                   \
+        nat(c)->base.glGet##suffix(pname, v);                                              \
+        if (pname == GL_LIST_INDEX && c->st.compiling && v && !c->st.in_begin)             \
+            *v = (type)(value);                                                            \
+    }
+LIST_INDEX_QUERY(Integerv, GLint, c->st.compiling->name)
+LIST_INDEX_QUERY(Floatv, GLfloat, c->st.compiling->name)
+LIST_INDEX_QUERY(Doublev, GLdouble, c->st.compiling->name)
+LIST_INDEX_QUERY(Booleanv, GLboolean, c->st.compiling->name != 0)
 
 /* Point the draw and q slots at the wrappers, or back at the host. */
 static void set_wrapping(struct cs_context *c, bool on)
@@ -400,8 +460,9 @@ static void set_wrapping(struct cs_context *c, bool on)
     TC4_SLOTS(SLOT)
 #undef SLOT
     n->wrapping = on;
+    n->wrapping_for_list = false;
     if (on)
-        relearn_matrix_state(c);            /* nothing was followed while not wrapping */
+        learn_matrix_state(c);              /* nothing was followed while not wrapping */
     else
         set_matrix_slots(c);
 }
@@ -413,8 +474,11 @@ static void set_wrapping(struct cs_context *c, bool on)
 static void native_enables_changed(struct cs_context *c)
 {
     struct native *n = nat(c);
-    if (n && !n->wrapping && cube_enabled_units(&c->st))
-        set_wrapping(c, true);
+    if (n && cube_enabled_units(&c->st)) {
+        if (!n->wrapping)
+            set_wrapping(c, true);
+        n->wrapping_for_list = false;
+    }
 }
 
 static bool native_usable(const struct cs_host_info *info, const char **why)
@@ -441,6 +505,13 @@ static void native_attach(struct cs_context *c)
     cs_track_install(c, &c->dispatch);
     n->base = c->dispatch;
     n->wrapping = false;
+    if (n->base.glNewList && n->base.glEndList) {
+        c->dispatch.glNewList = list_glNewList;
+        c->dispatch.glEndList = list_glEndList;
+    }
+#define SLOT(name) if (n->base.name) c->dispatch.name = list_##name;
+    SLOT(glGetIntegerv) SLOT(glGetFloatv) SLOT(glGetDoublev) SLOT(glGetBooleanv)
+#undef SLOT
     native_enables_changed(c);
 }
 

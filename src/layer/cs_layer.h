@@ -159,6 +159,15 @@ void cs_track_install(struct cs_context *ctx, struct cs_dispatch *d);
 void cs_track_op(struct cs_context *ctx, const struct cs_op *op);
 /** Replay what a display list does to the shadow state. */
 void cs_track_call_list(struct cs_context *ctx, GLuint list);
+/** While compiling: what comes next (track.c, "Segments of a display list"). */
+enum cs_segment_kind { CS_SEG_CHANGE, CS_SEG_DRAW };
+void cs_track_segment(struct cs_context *ctx, enum cs_segment_kind kind);
+/** glCallList / glCallLists, segment by segment; `around(ctx, before)` (may be NULL) is called
+ * before and after each segment that draws. */
+typedef void (*cs_around_fn)(struct cs_context *ctx, bool before);
+void cs_track_call_list_around(struct cs_context *ctx, GLuint list, cs_around_fn around);
+void cs_track_call_lists_around(struct cs_context *ctx, GLsizei n, GLenum type,
+                                const void *lists, cs_around_fn around);
 /** GL_EXTENSIONS with our extension added when the host does not list it. */
 const GLubyte *cs_extensions_string(struct cs_context *ctx);
 /** glGetString / glGetStringi hooks that add it (every backend installs these when the host

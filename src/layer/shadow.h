@@ -76,6 +76,9 @@ enum cs_op_kind {
     CS_OP_ENABLE, CS_OP_DISABLE, CS_OP_ACTIVE_TEXTURE, CS_OP_BIND, CS_OP_TEXGEN_MODE,
     CS_OP_TEX_IMAGE, CS_OP_TEX_PARAM, CS_OP_GENERATE_MIPMAP, CS_OP_PUSH_ATTRIB, CS_OP_POP_ATTRIB,
     CS_OP_CALL_LIST, CS_OP_LIST_BASE, CS_OP_TEX_STORAGE,
+    /* Not a state change: a = host list: here the list continues in host list a (track.c,
+     * "segments"); a = 0: the segment this op lies in draws (native corrects around it). */
+    CS_OP_SEGMENT,
 };
 struct cs_op {
     enum cs_op_kind kind;
@@ -120,6 +123,7 @@ struct cs_state {
     unsigned serial;                  /* bumped by every change of cube enables and bindings */
     unsigned cube_units;              /* units with the cube map enabled (bit per unit) */
     bool in_begin;                    /* between an executed glBegin and its glEnd */
+    bool begin_compiled;              /* between a glBegin and glEnd compiled (GL_COMPILE) */
 };
 
 /* ---- textures ---- */

@@ -20,6 +20,10 @@
 
 static const char ext_name[] = "GL_EXT_texture_cube_map";
 
+/* CS_OP_CALL_LIST flags (b): a glCallLists offset (LIST_BASE at execution is added); the host
+ * runs the call as part of a segment (else the layer makes it, see compile_call). */
+enum { CS_CALL_BASE = 1, CS_CALL_HOST = 2 };
+
 /* ---------------------------------------------------------------------------------------- */
 /* Executing shadow operations */
 
@@ -108,11 +112,12 @@ static void exec_op(struct cs_context *c, const struct cs_op *op)
             cs_state_push_attrib(st, op->a);
         break;
     case CS_OP_POP_ATTRIB: enables = cs_state_pop_attrib(st); break;
-    case CS_OP_CALL_LIST:
-        cs_track_call_list(c, op->a);
+    case CS_OP_CALL_LIST:       /* a call the host ran (else call_by_segment makes it) */
+        cs_track_call_list(c, op->b & CS_CALL_BASE ? op->a + st->list_base : op->a);
         enables = true;
         break;
     case CS_OP_LIST_BASE: st->list_base = op->a; break;
+    case CS_OP_SEGMENT: break;
     }
     if (enables && c->backend && c->backend->enables_changed)
         c->backend->enables_changed(c);
@@ -158,6 +163,86 @@ static bool accepted(struct cs_context *c)
 }
 
 /* ---------------------------------------------------------------------------------------- */
+/* Segments of a display list
+ *
+ * The host runs a list in one go, but native's corrections depend on the shadow state at each
+ * draw, which the list's own commands may change before it (TexImage2D of the last face, then
+ * a glRect).  So while compiling, the layer cuts the host list into segments (host lists
+ * called one after another, CS_OP_SEGMENT in the shadow list) such that a segment either
+ * draws or changes tracked state, never both; a call runs the segments in turn, the shadow
+ * follows each, and the backend corrects around the drawing ones (cs_track_call_*).  A nested
+ * glCallList is a drawing segment of its own (corrected as a whole, with the state before it).
+ */
+
+/* Continuation lists take names from high up, away from the small names programs pick
+ * themselves; glGenLists does not hand out a name once it is defined. */
+static GLuint continuation_name(struct cs_context *c)
+{
+    static GLuint next = 0xC5000000u;
+    for (int tries = 0; tries < 1024; tries++) {
+        GLuint name = __atomic_fetch_add(&next, 1u, __ATOMIC_RELAXED);
+        if (name && !c->host->glIsList(name))
+            return name;
+    }
+    return 0;
+}
+
+/* With the host list closed: compile the rest of c->st.compiling into a new host list. */
+static bool open_continuation(struct cs_context *c)
+{
+    GLuint cont = continuation_name(c);
+    if (!cont) {
+        cs_error_once("continuation", "no display list name left to continue list %u; the "
+                      "rest of it executes instead of compiling", c->st.compiling->name);
+        c->st.compiling = NULL;
+        return false;
+    }
+    c->host->glNewList(cont, c->st.compile_mode);
+    pthread_mutex_lock(&c->share->lock);
+    cs_list_add_continuation(c->st.compiling, cont);
+    cs_list_append(c->st.compiling, &(struct cs_op){ .kind = CS_OP_SEGMENT, .a = cont });
+    pthread_mutex_unlock(&c->share->lock);
+    return true;
+}
+
+void cs_track_segment(struct cs_context *c, enum cs_segment_kind kind)
+{
+    struct cs_list *l = c->st.compiling;
+    if (!l || c->st.in_begin || c->st.begin_compiled)
+        return;                 /* a segment cannot end between Begin and End */
+    bool draws = false, changes = false;
+    pthread_mutex_lock(&c->share->lock);
+    for (size_t i = l->n; i-- > 0;) {
+        const struct cs_op *op = &l->ops[i];
+        if (op->kind == CS_OP_SEGMENT && op->a)
+            break;
+        if (op->kind == CS_OP_SEGMENT)
+            draws = true;
+        else if (op->kind != CS_OP_TEXGEN_MODE && op->kind != CS_OP_LIST_BASE)
+            changes = true;
+    }
+    pthread_mutex_unlock(&c->share->lock);
+    bool cut = kind == CS_SEG_CHANGE ? draws : changes;
+    if (cut) {
+        c->host->glEndList();
+        if (!open_continuation(c))
+            return;
+    }
+    if (kind == CS_SEG_DRAW && (cut || !draws)) {
+        pthread_mutex_lock(&c->share->lock);
+        cs_list_append(l, &(struct cs_op){ .kind = CS_OP_SEGMENT, .a = 0 });
+        pthread_mutex_unlock(&c->share->lock);
+    }
+}
+
+/* Before forwarding a tracked state change: it must not share a segment with a draw. */
+static inline void before_change(struct cs_context *c)
+{
+    if (__builtin_expect(c->st.compiling != NULL, 0))
+        cs_track_segment(c, CS_SEG_CHANGE);
+}
+
+/* ---------------------------------------------------------------------------------------- */
 /* Enables, units, bindings */
 
 static bool tracked_cap(GLenum cap)
@@ -177,6 +262,8 @@ static bool ff_unit(const struct cs_context *c)
 static void enable(GLenum cap, bool on)
 {
     struct cs_context *c = cs_ctx();
+    if (c->st.compiling && tracked_cap(cap))
+        cs_track_segment(c, CS_SEG_CHANGE);
     (on ? c->host->glEnable : c->host->glDisable)(cap);
     if (tracked_cap(cap) && ff_unit(c))
         cs_track_op(c, &(struct cs_op){ .kind = on ? CS_OP_ENABLE : CS_OP_DISABLE, .a = cap });
@@ -188,6 +275,7 @@ static void GLAPIENTRY track_glDisable(GLenum cap) { enable(cap, false); }
 static void GLAPIENTRY track_glActiveTexture(GLenum unit)
 {
     struct cs_context *c = cs_ctx();
+    before_change(c);
     c->host->glActiveTexture(unit);
     /* "INVALID_ENUM is generated if an invalid texture is specified" (outside the units). */
     if (unit >= GL_TEXTURE0 && unit < GL_TEXTURE0 + (GLenum)c->info.max_units)
@@ -204,6 +292,7 @@ static void GLAPIENTRY track_glBindTexture(GLenum target, GLuint name)
     }
     /* Binding a name of another target is refused by the host (INVALID_OPERATION) and by
      * exec_bind, which knows each object's target. */
+    before_change(c);
     c->host->glBindTexture(target, name);
     cs_track_op(c, &(struct cs_op){ .kind = CS_OP_BIND, .a = target, .b = name });
 }
@@ -246,6 +335,7 @@ static void image(GLenum target, GLint level, GLint w, GLint h, GLint d, GLint b
         call(c, args);
         return;
     }
+    before_change(c);
     cs_stash_host_error(c);
     call(c, args);
     if (accepted(c))
@@ -278,20 +368,9 @@ static void call_ti2(struct cs_context *c, const void *a)
 static void execute_during_compile(struct cs_context *c, void (*call)(struct cs_context *, const void *),
                                    const void *args)
 {
-    const struct cs_host *h = c->host;
-    h->glEndList();
+    c->host->glEndList();
     call(c, args);
-    GLuint cont = h->glGenLists(1);
-    if (!cont) {
-        cs_error_once("continuation", "no display list name left to continue list %u after a "
-                      "proxy; the rest of it executes instead of compiling", c->st.compiling->name);
-        c->st.compiling = NULL;
-        return;
-    }
-    h->glNewList(cont, c->st.compile_mode);
-    pthread_mutex_lock(&c->share->lock);
-    cs_list_add_continuation(c->st.compiling, cont);
-    pthread_mutex_unlock(&c->share->lock);
+    open_continuation(c);
 }
 
 static void GLAPIENTRY track_glTexImage2D(GLenum t, GLint l, GLint f, GLsizei w, GLsizei h,
@@ -361,6 +440,7 @@ static void GLAPIENTRY track_glTexStorage2D(GLenum t, GLsizei levels, GLenum f, 
         c->host->glTexStorage2D(t, levels, f, w, h);
         return;
     }
+    before_change(c);
     cs_stash_host_error(c);
     c->host->glTexStorage2D(t, levels, f, w, h);
     if (accepted(c))
@@ -371,6 +451,7 @@ static void GLAPIENTRY track_glTexStorage2D(GLenum t, GLsizei levels, GLenum f, 
 static void GLAPIENTRY track_glGenerateMipmap(GLenum t)
 {
     struct cs_context *c = cs_ctx();
+    before_change(c);
     cs_stash_host_error(c);
     c->host->glGenerateMipmap(t);
     if (accepted(c))
@@ -400,6 +481,7 @@ static void GLAPIENTRY track_glTexParameteri(GLenum t, GLenum p, GLint v)
         c->host->glTexParameteri(t, p, v);
         return;
     }
+    before_change(c);
     cs_stash_host_error(c);
     c->host->glTexParameteri(t, p, v);
     param_done(c, t, p, v);
@@ -412,6 +494,7 @@ static void GLAPIENTRY track_glTexParameterf(GLenum t, GLenum p, GLfloat v)
         c->host->glTexParameterf(t, p, v);
         return;
     }
+    before_change(c);
     cs_stash_host_error(c);
     c->host->glTexParameterf(t, p, v);
     param_done(c, t, p, (GLint)v);
@@ -424,6 +507,7 @@ static void GLAPIENTRY track_glTexParameteriv(GLenum t, GLenum p, const GLint *v
         c->host->glTexParameteriv(t, p, v);
         return;
     }
+    before_change(c);
     cs_stash_host_error(c);
     c->host->glTexParameteriv(t, p, v);
     param_done(c, t, p, v[0]);
@@ -436,6 +520,7 @@ static void GLAPIENTRY track_glTexParameterfv(GLenum t, GLenum p, const GLfloat 
         c->host->glTexParameterfv(t, p, v);
         return;
     }
+    before_change(c);
     cs_stash_host_error(c);
     c->host->glTexParameterfv(t, p, v);
     param_done(c, t, p, (GLint)v[0]);
@@ -482,6 +567,7 @@ TEXGEN_VECTOR(dv, GLdouble)
 static void GLAPIENTRY track_glPushAttrib(GLbitfield mask)
 {
     struct cs_context *c = cs_ctx();
+    before_change(c);
     c->host->glPushAttrib(mask);
     cs_track_op(c, &(struct cs_op){ .kind = CS_OP_PUSH_ATTRIB, .a = mask });
 }
@@ -489,6 +575,7 @@ static void GLAPIENTRY track_glPushAttrib(GLbitfield mask)
 static void GLAPIENTRY track_glPopAttrib(void)
 {
     struct cs_context *c = cs_ctx();
+    before_change(c);
     c->host->glPopAttrib();
     cs_track_op(c, &(struct cs_op){ .kind = CS_OP_POP_ATTRIB });
 }
@@ -510,6 +597,7 @@ static void GLAPIENTRY track_glNewList(GLuint list, GLenum mode)
     pthread_mutex_unlock(&c->share->lock);
     c->st.compiling = l;
     c->st.compile_mode = mode;
+    c->st.begin_compiled = false;
 }
 
 static void GLAPIENTRY track_glEndList(void)
@@ -520,58 +608,132 @@ static void GLAPIENTRY track_glEndList(void)
         c->st.compiling = NULL;
 }
 
-/* Call a list on the host, followed by its continuations (compiled too, while compiling). */
-static void host_call_list(struct cs_context *c, GLuint list)
+/* Does the segment of l starting at op i draw? */
+static bool segment_draws(const struct cs_list *l, size_t i)
 {
-    c->host->glCallList(list);
-    pthread_mutex_lock(&c->share->lock);
+    if (!l)
+        return true;            /* not compiled through the layer: it may draw */
+    for (; i < l->n && !(l->ops[i].kind == CS_OP_SEGMENT && l->ops[i].a); i++)
+        if (l->ops[i].kind == CS_OP_SEGMENT)
+            return true;
+    return false;
+}
+
+static GLuint called_list(const struct cs_context *c, const struct cs_op *op)
+{
+    return op->b & CS_CALL_BASE ? op->a + c->st.list_base : op->a;
+}
+
+/* Run list `list`: its host segments in turn, the shadow following each, `around` (may be
+ * NULL) before and after each drawing segment, its nested calls (not compiled into the host's
+ * lists: see cs_track_call_list_around) in their place.  Like GL, 64 levels deep at most. */
+static void call_by_segment(struct cs_context *c, GLuint list, cs_around_fn around)
+{
+    if (!list || c->st.call_depth >= 64)
+        return;
+    pthread_mutex_t *lock = &c->share->lock;
+    pthread_mutex_lock(lock);
+    c->st.call_depth++;
     struct cs_list *l = cs_list_get(&c->share->lists, list, false);
-    for (size_t i = 0; l && i < l->ncont; i++)
-        c->host->glCallList(l->cont[i]);
-    pthread_mutex_unlock(&c->share->lock);
+    GLuint host = list;
+    bool correcting = false;
+    for (size_t i = 0;;) {
+        if (host) {
+            correcting = around && segment_draws(l, i);
+            pthread_mutex_unlock(lock);
+            if (correcting)
+                around(c, true);
+            c->host->glCallList(host);
+            pthread_mutex_lock(lock);
+            l = cs_list_get(&c->share->lists, list, false);
+            host = 0;
+        }
+        if (!l || i >= l->n)
+            break;
+        struct cs_op op = l->ops[i++];
+        bool nested = op.kind == CS_OP_CALL_LIST && !(op.b & CS_CALL_HOST);
+        if (correcting && ((op.kind == CS_OP_SEGMENT && op.a) || nested)) {
+            pthread_mutex_unlock(lock);
+            around(c, false);
+            pthread_mutex_lock(lock);
+            correcting = false;
+        }
+        if (op.kind == CS_OP_SEGMENT)
+            host = op.a;
+        else if (nested)
+            call_by_segment(c, called_list(c, &op), around);
+        else
+            exec_op(c, &op);
+        l = cs_list_get(&c->share->lists, list, false);
+    }
+    c->st.call_depth--;
+    pthread_mutex_unlock(lock);
+    if (correcting)
+        around(c, false);
+    if (c->backend && c->backend->enables_changed)
+        c->backend->enables_changed(c);
+}
+
+/* A call compiled into a list is not compiled into the host's: the host list being compiled
+ * ends before it and continues after it, and the layer makes the call when it reaches it
+ * (call_by_segment), so that each segment of the called list is corrected for the state at
+ * that moment, and LIST_BASE is the one at that moment.  (GL_COMPILE_AND_EXECUTE makes it now,
+ * uncorrected, as every draw while compiling.)  Between a Begin and End compiled the host list
+ * cannot be cut: the host runs the call then (the called list's first segment only). */
+static void compile_calls(struct cs_context *c, GLsizei n, GLenum type, const void *lists,
+                          unsigned flags)
+{
+    GLuint name;
+    if (c->st.in_begin || c->st.begin_compiled) {
+        c->host->glCallLists(n, type, lists);
+        for (GLsizei i = 0; i < n && cs_list_name(type, lists, i, &name); i++)
+            cs_track_op(c, &(struct cs_op){ .kind = CS_OP_CALL_LIST, .a = name,
+                                            .b = flags | CS_CALL_HOST });
+        return;
+    }
+    c->host->glEndList();
+    for (GLsizei i = 0; i < n && cs_list_name(type, lists, i, &name); i++) {
+        struct cs_op op = { .kind = CS_OP_CALL_LIST, .a = name, .b = flags };
+        pthread_mutex_lock(&c->share->lock);
+        cs_list_append(c->st.compiling, &op);
+        pthread_mutex_unlock(&c->share->lock);
+        if (c->st.compile_mode == GL_COMPILE_AND_EXECUTE)
+            call_by_segment(c, called_list(c, &op), NULL);
+    }
+    open_continuation(c);
+}
+
+void cs_track_call_list_around(struct cs_context *c, GLuint list, cs_around_fn around)
+{
+    if (!list)
+        c->host->glCallList(0);             /* INVALID_VALUE (compiled: nothing) */
+    else if (c->st.compiling)
+        compile_calls(c, 1, GL_UNSIGNED_INT, &list, 0);
+    else
+        call_by_segment(c, list, around);
 }
 
 static void GLAPIENTRY track_glCallList(GLuint list)
 {
-    struct cs_context *c = cs_ctx();
-    host_call_list(c, list);
-    cs_track_op(c, &(struct cs_op){ .kind = CS_OP_CALL_LIST, .a = list });
+    cs_track_call_list_around(cs_ctx(), list, NULL);
 }
 
-
-static bool any_continuation(struct cs_context *c, GLsizei n, GLenum type, const void *lists)
+void cs_track_call_lists_around(struct cs_context *c, GLsizei n, GLenum type, const void *lists,
+                                cs_around_fn around)
 {
-    bool any = false;
-    pthread_mutex_lock(&c->share->lock);
-    for (GLsizei i = 0; lists && i < n && !any; i++) {
-        GLuint name;
-        if (!cs_list_name(type, lists, i, &name))
-            break;
-        struct cs_list *l = cs_list_get(&c->share->lists, name + c->st.list_base, false);
-        any = l && l->ncont;
-    }
-    pthread_mutex_unlock(&c->share->lock);
-    return any;
+    GLuint name, base = c->st.list_base;
+    if (n <= 0 || !lists || !cs_list_name(type, lists, 0, &name))
+        c->host->glCallLists(n, type, lists);       /* the host's error, or nothing */
+    else if (c->st.compiling)
+        compile_calls(c, n, type, lists, CS_CALL_BASE);
+    else
+        for (GLsizei i = 0; i < n && cs_list_name(type, lists, i, &name); i++)
+            call_by_segment(c, name + base, around);
 }
 
 static void GLAPIENTRY track_glCallLists(GLsizei n, GLenum type, const void *lists)
 {
-    struct cs_context *c = cs_ctx();
-    if (!any_continuation(c, n, type, lists)) {
-        c->host->glCallLists(n, type, lists);
-    } else {
-        for (GLsizei i = 0; i < n; i++) {
-            GLuint name;
-            if (cs_list_name(type, lists, i, &name))
-                host_call_list(c, name + c->st.list_base);
-        }
-    }
-    for (GLsizei i = 0; lists && i < n; i++) {
-        GLuint name;
-        if (!cs_list_name(type, lists, i, &name))
-            break;
-        cs_track_op(c, &(struct cs_op){ .kind = CS_OP_CALL_LIST, .a = name + c->st.list_base });
-    }
+    cs_track_call_lists_around(cs_ctx(), n, type, lists, NULL);
 }
 
 static void GLAPIENTRY track_glListBase(GLuint base)
@@ -676,7 +838,11 @@ static void GLAPIENTRY track_glBegin(GLenum mode)
 {
     struct cs_context *c = cs_ctx();
     c->host->glBegin(mode);
-    if (is_begin_mode(mode) && !(c->st.compiling && c->st.compile_mode == GL_COMPILE))
+    if (!is_begin_mode(mode))
+        return;
+    if (c->st.compiling && c->st.compile_mode == GL_COMPILE)
+        c->st.begin_compiled = true;
+    else
         c->st.in_begin = true;
 }
 
@@ -684,7 +850,9 @@ static void GLAPIENTRY track_glEnd(void)
 {
     struct cs_context *c = cs_ctx();
     c->host->glEnd();
-    if (!(c->st.compiling && c->st.compile_mode == GL_COMPILE))
+    if (c->st.compiling && c->st.compile_mode == GL_COMPILE)
+        c->st.begin_compiled = false;
+    else
         c->st.in_begin = false;
 }
 
