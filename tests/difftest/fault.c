@@ -6,6 +6,7 @@
  * classify it as the backend's, and shrink it to the call that shows it:
  *
  *   binding    glGetIntegerv(GL_TEXTURE_BINDING_CUBE_MAP) answers one more than the truth
+ *              (when it answers: refused between Begin and End, it writes nothing)
  *   qreflect   glTexGen*(GL_Q, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP) is accepted silently
  *   magfilter  GL_TEXTURE_MAG_FILTER of a cube map is stored swapped (NEAREST <-> LINEAR)
  *   flipface   the -Y face's image is uploaded upside down (seen only in pixels)
@@ -31,11 +32,24 @@ static int fault(const char *name)
     if (!next) \
         next = (ret(*) params)dlsym(RTLD_NEXT, #fn)
 
+/* A driver that answers the binding off by one when it answers: a query the GL refuses
+ * (between Begin and End) writes nothing, here as on the true GL.  Whether the GL wrote is
+ * seen by a sentinel in the destination (the caller's contents are put back if not). */
+#define NOT_WRITTEN ((GLint)0x7A5A5A7A)
+
 EXPORT void glGetIntegerv(GLenum pname, GLint *v)
 {
     NEXT(void, glGetIntegerv, (GLenum, GLint *));
+    if (!(fault("binding") && pname == GL_TEXTURE_BINDING_CUBE_MAP && v)) {
+        next(pname, v);
+        return;
+    }
+    GLint before = *v;
+    *v = NOT_WRITTEN;
     next(pname, v);
-    if (fault("binding") && pname == GL_TEXTURE_BINDING_CUBE_MAP && *v)
+    if (*v == NOT_WRITTEN)
+        *v = before;
+    else if (*v)
         *v += 1;
 }
 
