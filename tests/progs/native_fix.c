@@ -14,7 +14,9 @@
  * So with an incomplete cube map AND a complete 2D (or 1D, 3D) texture enabled on one unit, the
  * fragment keeps its untextured colour; it must not fall back to the lower-priority target.
  * Each case draws one REPLACE-textured quad whose vertex colour is green and reports which
- * colour came out.  Options: --case NAME (default all), --list, --recreate (first leave a
+ * colour came out.  The "list-" cases draw through a display list that first (re)specifies
+ * face 3: completeness is decided "at the time a primitive is rasterized", i.e. by what the
+ * list did before its draw, not by the state when the list is called.  Options: --case NAME (default all), --list, --recreate (first leave a
  * complete cube map bound and enabled in a context and destroy it while current; the cases
  * then run in a new context — often at the same address — which must not inherit that state).
  */
@@ -38,21 +40,24 @@ struct fix_case {
     enum cube_setup cube;
     unsigned enables;
     const char *want;   /* colour name the spec gives */
+    enum { DIRECT, LIST_ADDS_FACE, LIST_SHRINKS_FACE } draw;
 };
 
 static const struct fix_case cases[] = {
-    {"missing-face+2d", CUBE_MISSING_FACE, EN_CUBE | EN_2D, "untextured"},
-    {"face-sizes+2d", CUBE_SIZES, EN_CUBE | EN_2D, "untextured"},
-    {"face-formats+2d", CUBE_FORMATS, EN_CUBE | EN_2D, "untextured"},
-    {"no-mipmaps+2d", CUBE_NO_MIPMAPS, EN_CUBE | EN_2D, "untextured"},
-    {"default-cube+2d", CUBE_NONE, EN_CUBE | EN_2D, "untextured"},   /* object 0: no images */
-    {"missing-face+1d", CUBE_MISSING_FACE, EN_CUBE | EN_1D, "untextured"},
-    {"missing-face+3d", CUBE_MISSING_FACE, EN_CUBE | EN_3D, "untextured"},
-    {"missing-face+1d+2d+3d", CUBE_MISSING_FACE, EN_CUBE | EN_1D | EN_2D | EN_3D, "untextured"},
+    {"missing-face+2d", CUBE_MISSING_FACE, EN_CUBE | EN_2D, "untextured", DIRECT},
+    {"face-sizes+2d", CUBE_SIZES, EN_CUBE | EN_2D, "untextured", DIRECT},
+    {"face-formats+2d", CUBE_FORMATS, EN_CUBE | EN_2D, "untextured", DIRECT},
+    {"no-mipmaps+2d", CUBE_NO_MIPMAPS, EN_CUBE | EN_2D, "untextured", DIRECT},
+    {"default-cube+2d", CUBE_NONE, EN_CUBE | EN_2D, "untextured", DIRECT},   /* object 0: no images */
+    {"missing-face+1d", CUBE_MISSING_FACE, EN_CUBE | EN_1D, "untextured", DIRECT},
+    {"missing-face+3d", CUBE_MISSING_FACE, EN_CUBE | EN_3D, "untextured", DIRECT},
+    {"missing-face+1d+2d+3d", CUBE_MISSING_FACE, EN_CUBE | EN_1D | EN_2D | EN_3D, "untextured", DIRECT},
+    {"list-adds-face+2d", CUBE_MISSING_FACE, EN_CUBE | EN_2D, "cube", LIST_ADDS_FACE},
+    {"list-shrinks-face+2d", CUBE_COMPLETE, EN_CUBE | EN_2D, "untextured", LIST_SHRINKS_FACE},
     /* Controls: what the rules above do not touch. */
-    {"missing-face-alone", CUBE_MISSING_FACE, EN_CUBE, "untextured"},
-    {"complete+2d", CUBE_COMPLETE, EN_CUBE | EN_2D, "cube"},
-    {"2d-alone", CUBE_NONE, EN_2D, "2d"},
+    {"missing-face-alone", CUBE_MISSING_FACE, EN_CUBE, "untextured", DIRECT},
+    {"complete+2d", CUBE_COMPLETE, EN_CUBE | EN_2D, "cube", DIRECT},
+    {"2d-alone", CUBE_NONE, EN_2D, "2d", DIRECT},
 };
 
 static const struct { const char *name; uint8_t rgba[4]; } colours[] = {
@@ -122,6 +127,28 @@ static void bind_cube(GLuint *tex, enum cube_setup setup)
     nearest(GL_TEXTURE_CUBE_MAP_EXT, setup == CUBE_NO_MIPMAPS);
 }
 
+/* The probe quad, drawn directly or by a list that first gives face 3 an 8x8 (completing a cube
+ * that lacked it) or a 4x4 image (making the cube's sizes differ). */
+static void draw(const struct fix_case *c, const float dir[3])
+{
+    if (c->draw == DIRECT) {
+        cst_draw_probe_quad(&gl, 0, 0, CST_W, dir);
+        return;
+    }
+    uint8_t px[8 * 8 * 4];
+    for (int i = 0; i < 64; i++)
+        memcpy(&px[i * 4], colour("cube"), 4);
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    int size = c->draw == LIST_ADDS_FACE ? 8 : 4;
+    gl.glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X_EXT + 3, 0, GL_RGBA8, size, size, 0, GL_RGBA,
+                    GL_UNSIGNED_BYTE, px);
+    cst_draw_probe_quad(&gl, 0, 0, CST_W, dir);
+    glEndList();
+    glCallList(list);
+    glDeleteLists(list, 1);
+}
+
 static const char *run_case(const struct fix_case *c)
 {
     GLuint flat[3], cube = 0;
@@ -136,7 +163,7 @@ static const char *run_case(const struct fix_case *c)
     gl.glClear(GL_COLOR_BUFFER_BIT);
     gl.glColor4ub(0, 255, 0, 255);
     const float dir[3] = {1.0f, 0.2f, 0.3f};   /* +X face; inside the 1D/2D/3D images too */
-    cst_draw_probe_quad(&gl, 0, 0, CST_W, dir);
+    draw(c, dir);
     uint8_t px[4];
     cst_read_pixel(&gl, CST_W / 2, CST_H / 2, px);
     for (int i = 0; i < 4; i++)
