@@ -22,6 +22,14 @@
  *    from four-component texture coordinate arrays or from TexGen on Q, and q ≤ 0 with a
  *    translating texture matrix (the clip backend computes directions itself and has no such
  *    gaps).
+ *
+ * Display lists: the host runs a list in one go, so the layer cuts each list it compiles into
+ * segments that either draw or change tracked state (track.c, "Segments of a display list"),
+ * and corrects each drawing segment for the state the list's earlier segments left; calls
+ * compiled into a list are made by the layer when reached.  Not corrected: draws executed
+ * while compiling with GL_COMPILE_AND_EXECUTE (the corrections would be compiled too), a list
+ * called between a compiled Begin and End (the host runs its first segment only, uncorrected),
+ * and a projective texture matrix loaded inside a drawing segment (restored over afterwards).
  */
 #include "cs_layer.h"
 
