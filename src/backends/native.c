@@ -60,6 +60,7 @@ struct native {
         GLfloat last_tc[CS_MAX_UNITS][4];
     } fix, segment;                 /* glBegin..glEnd; a display list's drawing segment */
     bool wrapping_for_list;         /* wrapping only to see the draws of a list compiled */
+    GLboolean list_existed;         /* the list being compiled was defined before glNewList */
 };
 
 static struct native *nat(struct cs_context *c) { return c->backend_data; }
@@ -411,10 +412,24 @@ static void GLAPIENTRY tm_glPopAttrib(void)
  * no cube map is enabled yet: wrap while compiling. */
 static void set_wrapping(struct cs_context *c, bool on);
 
+/* "The display list is not defined until EndList": until then IsList answers for the list
+ * as it was before NewList, whatever of it the host has already received (track.c). */
+static GLboolean GLAPIENTRY list_glIsList(GLuint list)
+{
+    struct cs_context *c = cs_ctx();
+    struct native *n = nat(c);
+    GLboolean host = n->base.glIsList(list);
+    if (c->st.compiling && c->st.compiling->name == list && !c->st.in_begin)
+        return n->list_existed;
+    return host;
+}
+
 static void GLAPIENTRY list_glNewList(GLuint list, GLenum mode)
 {
     struct cs_context *c = cs_ctx();
     struct native *n = nat(c);
+    if (!c->st.compiling && !c->st.in_begin && list)
+        n->list_existed = c->host->glIsList(list);
     n->base.glNewList(list, mode);
     if (c->st.compiling && !n->wrapping) {
         set_wrapping(c, true);
@@ -518,7 +533,7 @@ static void native_attach(struct cs_context *c)
         c->dispatch.glEndList = list_glEndList;
     }
 #define SLOT(name) if (n->base.name) c->dispatch.name = list_##name;
-    SLOT(glGetIntegerv) SLOT(glGetFloatv) SLOT(glGetDoublev) SLOT(glGetBooleanv)
+    SLOT(glGetIntegerv) SLOT(glGetFloatv) SLOT(glGetDoublev) SLOT(glGetBooleanv) SLOT(glIsList)
 #undef SLOT
     native_enables_changed(c);
 }

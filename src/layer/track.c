@@ -629,7 +629,9 @@ static GLuint called_list(const struct cs_context *c, const struct cs_op *op)
  * lists: see cs_track_call_list_around) in their place.  Like GL, 64 levels deep at most. */
 static void call_by_segment(struct cs_context *c, GLuint list, cs_around_fn around)
 {
-    if (!list || c->st.call_depth >= 64)
+    /* The list being compiled (GL_COMPILE_AND_EXECUTE) is not defined yet: calling it does
+     * nothing (the host's may hold its first segments already). */
+    if (!list || c->st.call_depth >= 64 || (c->st.compiling && c->st.compiling->name == list))
         return;
     pthread_mutex_t *lock = &c->share->lock;
     pthread_mutex_lock(lock);
