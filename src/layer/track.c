@@ -821,10 +821,17 @@ static void GLAPIENTRY track_glGetTexLevelParameterfv(GLenum target, GLint level
 {
     struct cs_context *c = cs_ctx();
     cs_stash_host_error(c);
+    GLfloat before = v ? *v : 0;
     c->host->glGetTexLevelParameterfv(target, level, pname, v);
     GLint fixed;
-    if (!cs_host_error_after(c) && v && face_level_param(c, target, level, pname, &fixed))
+    if (cs_host_error_after(c)) {
+        /* "the command generating the error is ignored": Mesa 22.3 writes an uninitialised
+         * value for an invalid pname here (the iv form writes nothing). */
+        if (v)
+            *v = before;
+    } else if (v && face_level_param(c, target, level, pname, &fixed)) {
         *v = (GLfloat)fixed;
+    }
 }
 
 /* ---------------------------------------------------------------------------------------- */
