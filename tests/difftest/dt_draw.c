@@ -154,7 +154,9 @@ static void fill_arrays(struct arrays *a, unsigned seed, int mask)
         for (int c = 0; c < 4; c++) {
             a->tc[v][c] = (GLfloat)(c == 3 ? dt_range(&r, 0.5, 2) : dt_range(&r, -1, 1));
             a->tc1[v][c] = (GLfloat)(c == 3 ? dt_range(&r, 0.5, 2) : dt_range(&r, -1, 1));
-            a->col[v][c] = mask ? 1.0f : (GLfloat)dt_unit(&r);
+            a->col[v][c] = (GLfloat)dt_unit(&r);     /* drawn first: the mask keeps the geometry */
+            if (mask)
+                a->col[v][c] = 1.0f;
         }
         memcpy(&a->inter[v][0], a->tc[v], 4 * sizeof(GLfloat));
         memcpy(&a->inter[v][4], a->col[v], 4 * sizeof(GLfloat));
