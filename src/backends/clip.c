@@ -521,6 +521,19 @@ static unsigned draw_attrs(const struct cs_emu_plan *p, const struct cs_emu_prim
     return attrs;
 }
 
+/* The host's object-to-window transform (Mesa's rasterizers snap window positions to 1/256
+ * of a pixel: llvmpipe FIXED_ORDER 8). */
+static void window_of(const struct cs_emu_plan *p, struct clip_window *w)
+{
+    double mv[16], pr[16];
+    for (int i = 0; i < 16; i++)
+        mv[i] = p->modelview[i], pr[i] = p->projection[i];
+    cs_mat4_mul_d(pr, mv, w->mvp);
+    for (int i = 0; i < 4; i++)
+        w->viewport[i] = p->viewport[i];
+    w->snap = 256;
+}
+
 /* Coordinates, classes, CPU colours and the runs of a draw not in the cache.  Returns whether
  * lighting was done here (the runs then depend on it). */
 static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
@@ -537,6 +550,9 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     struct clip_draw d = { .mode = g->mode, .v = copy ? wv : g->v, .n = g->n, .dir = x->dir,
                            .cls = x->cls, .strict = x->strict, .quad_diag02 = quads02,
                            .units_used = (attrs / CS_ATTR_TEX0) & ((1u << CS_EMU_UNITS) - 1) };
+    struct clip_window win;
+    window_of(p, &win);
+    d.window = &win;
     bool lit = false;
     if (b->nunits && (hs->cpu_lighting || hs->sphere_units)) {
         memset(x->mark, 0, g->n);

@@ -4,6 +4,7 @@
 
 #include "cs_core.h"
 
+#include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
@@ -253,6 +254,134 @@ static bool uniform_range(const struct clip_build *b, const struct clip_draw *d,
     return uniform(b, d->cls + first, n, face);
 }
 
+/* ------------------------------------------------------------------------------------------ */
+/* Points on a triangle's own edges
+ *
+ * The host rasterizes from window positions rounded to its subpixel grid, so a point P that
+ * the split puts on the triangle's edge A-B lands up to half a grid step off the line A-B, and
+ * a pixel centre in the sliver between A-B and A-P-B is covered by the pieces but not by the
+ * triangle, or the reverse: the emulation would not be watertight ("the pixels covered equal
+ * those covered natively").  So P is moved along the edge, a grid step at a time, to the
+ * nearest place whose slivers hold no pixel centre.  The move depends on the edge's own data
+ * only (its endpoints in canonical order and its points), so a neighbour sharing the edge
+ * moves its points identically; the face boundary moves by a few 1/256 of a pixel. */
+
+/* Window position of an object-space point, rounded to the host's grid; false when the host
+ * would clip the edge (then the points it makes are its own). */
+static bool to_window(const struct clip_window *w, const float obj[4], double out[2])
+{
+    double c[4];
+    for (int r = 0; r < 4; r++)
+        c[r] = w->mvp[r] * obj[0] + w->mvp[4 + r] * obj[1] + w->mvp[8 + r] * obj[2] +
+               w->mvp[12 + r] * obj[3];
+    if (!(c[3] > 0) || fabs(c[0]) > c[3] || fabs(c[1]) > c[3] || fabs(c[2]) > c[3])
+        return false;
+    double x = (c[0] / c[3] + 1) * 0.5 * w->viewport[2] + w->viewport[0];
+    double y = (c[1] / c[3] + 1) * 0.5 * w->viewport[3] + w->viewport[1];
+    out[0] = nearbyint(x * w->snap) / w->snap;
+    out[1] = nearbyint(y * w->snap) / w->snap;
+    return true;
+}
+
+/* Signed distance of c from the line through p, q. */
+static double side(const double p[2], const double q[2], double cx, double cy)
+{
+    double ex = q[0] - p[0], ey = q[1] - p[1];
+    return (ex * (cy - p[1]) - ey * (cx - p[0])) / hypot(ex, ey);
+}
+
+/* Is a pixel centre on different sides of the line a-b and of the segment q1-q2 (a piece's
+ * part of it, given in the same direction), or too near either to tell, over q1-q2? */
+static bool sliver_holds_centre(const double a[2], const double b[2], const double q1[2],
+                                const double q2[2])
+{
+    const double margin = 1.0 / 4096;
+    double fx = q2[0] - q1[0], fy = q2[1] - q1[1];
+    if (fx == 0 && fy == 0)
+        return false;
+    bool xmajor = fabs(fx) >= fabs(fy);
+    int major = xmajor ? 0 : 1;
+    double lo = fmin(q1[major], q2[major]), hi = fmax(q1[major], q2[major]);
+    for (double m = ceil(lo - 0.5) + 0.5; m <= hi; m += 1) {
+        double t = (m - q1[major]) / (xmajor ? fx : fy);
+        double minor = q1[1 - major] + t * (xmajor ? fy : fx);
+        for (double cm = floor(minor - 0.5) - 0.5; cm <= minor + 1.5; cm += 1) {
+            double cx = xmajor ? m : cm, cy = xmajor ? cm : m;
+            if ((fabs(cx - a[0]) < margin && fabs(cy - a[1]) < margin) ||
+                (fabs(cx - b[0]) < margin && fabs(cy - b[1]) < margin))
+                continue;                 /* the triangle's own vertex: the same for both */
+            double d1 = side(a, b, cx, cy), d2 = side(q1, q2, cx, cy);
+            if (fabs(d1) < margin || fabs(d2) < margin || (d1 > 0) != (d2 > 0))
+                return true;
+        }
+    }
+    return false;
+}
+
+/* The window position of edge point u (the recipe's rounding, then the host's transform). */
+static bool edge_window(const struct clip_window *w, const float *pa, const float *pb, double u,
+                        double out[2])
+{
+    float p[4];
+    for (int i = 0; i < 4; i++)
+        p[i] = (float)((double)pa[i] + u * ((double)pb[i] - (double)pa[i]));
+    return to_window(w, p, out);
+}
+
+static void place_on_edge(const struct clip_window *w, const float *pa, const float *pb,
+                          struct clip_recipe **pt, size_t n)
+{
+    double A[2], B[2];
+    if (!edge_window(w, pa, pb, 0, A) || !edge_window(w, pa, pb, 1, B))
+        return;
+    double len = hypot(B[0] - A[0], B[1] - A[1]);
+    if (len * w->snap < 2)
+        return;
+    double step = 1 / (len * w->snap), prev_u = 0, prev[2] = { A[0], A[1] };
+    for (size_t k = 0; k < n; k++) {
+        double u0 = pt[k]->u, next_u = k + 1 < n ? pt[k + 1]->u : 1, best = u0, P[2];
+        for (int j = 0; j <= 24; j++) {
+            double u = u0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * step;
+            if (!(u > prev_u && u < next_u) || !edge_window(w, pa, pb, u, P))
+                continue;
+            if (!sliver_holds_centre(A, B, prev, P) && !sliver_holds_centre(A, B, P, B)) {
+                best = u;
+                break;
+            }
+        }
+        pt[k]->u = best;
+        pt[k]->w[0] = pt[k]->w[1] = pt[k]->w[2] = 0;
+        pt[k]->w[pt[k]->a] = 1 - best;
+        pt[k]->w[pt[k]->b] = best;
+        prev_u = best;
+        if (!edge_window(w, pa, pb, best, prev))
+            return;
+    }
+}
+
+/* Every point the split made on the triangle's own edges, edge by edge in canonical order. */
+static void place_edge_points(const struct clip_draw *d, const size_t tri[3], struct clip_split *s)
+{
+    for (unsigned a = 0; a < 3; a++)
+        for (unsigned b = 0; b < 3; b++) {
+            if (a == b)
+                continue;
+            struct clip_recipe *pt[CLIP_MAX_PLANES];
+            size_t n = 0;
+            for (size_t i = 0; i < s->nv && n < CLIP_MAX_PLANES; i++)
+                if (s->v[i].kind == CLIP_V_EDGE && s->v[i].a == a && s->v[i].b == b)
+                    pt[n++] = &s->v[i];
+            for (size_t i = 1; i < n; i++)        /* by u (few points: insertion) */
+                for (size_t j = i; j > 0 && pt[j - 1]->u > pt[j]->u; j--) {
+                    struct clip_recipe *t = pt[j];
+                    pt[j] = pt[j - 1];
+                    pt[j - 1] = t;
+                }
+            if (n)
+                place_on_edge(d->window, d->v[tri[a]].pos, d->v[tri[b]].pos, pt, n);
+        }
+}
+
 /* One triangle of a decomposed primitive: tri[0..2] in the host's order, boundary[k] the edge
  * flag of edge tri[k] -> tri[k+1] (0 for an internal diagonal), prov the vertex whose colours
  * flat shading gives it (tri[2], except in llvmpipe's quads split along 0-2). */
@@ -298,6 +427,8 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
     size_t np = clip_split_triangle(&b->split, b->nunits, dirs);
     if (!np)
         return false;
+    if (d->window)
+        place_edge_points(d, tri, &b->split);
     const struct clip_split *s = &b->split;
     for (size_t p = 0; p < np; p++) {
         const struct clip_piece *pc = &s->piece[p];

@@ -80,6 +80,19 @@ struct clip_draw {
     /* GL_QUADS: the host splits this draw's quads along 0-2, (0,1,2) (0,2,3), provoking 3
      * (llvmpipe's own path), instead of the draw module's (0,1,3) (1,2,3). */
     bool quad_diag02;
+    /* Optional (NULL: not done): the host's object-to-window transform, to place the points
+     * generated on a triangle's own edges where the host's snapping of window coordinates
+     * cannot change which pixel centres the edge covers (clip_build.c, place_edge_points). */
+    const struct clip_window *window;
+};
+
+/** Object to window coordinates as the host computes them: clip = mvp * obj (column-major),
+ * window = viewport from clip / w; the host rasterizes from window positions rounded to
+ * 1/snap of a pixel (llvmpipe and softpipe's draw module: 256). */
+struct clip_window {
+    double mvp[16];
+    double viewport[4];
+    double snap;
 };
 
 /** First pass: classify the primitives; set mark[i] = 1 for every vertex of a primitive that
