@@ -680,12 +680,19 @@ static void rect_forward(struct cs_context *c, const void *args)
     }
 }
 
+/* The same four vertices as one quad: the host draws its own glRect as GL_QUADS (Mesa's
+ * _mesa_Rectf), whose triangles differ from a polygon's when the draw is clipped (quads split
+ * along 1-3, a polygon's fan from vertex 0), and a texture coordinate that is not linear in
+ * the position (texgen REFLECTION_MAP) interpolates differently.  Same vertices, same colour
+ * at each, so flat shading and edge flags are the polygon's. */
+#define RECT_MODE GL_QUADS
+
 static void rect(const struct rect_call *r, GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2)
 {
     HOOK_CTX;
     const GLfloat xy[4][2] = { { x1, y1 }, { x2, y1 }, { x2, y2 }, { x1, y2 } };
     if (g->rec) {
-        struct cs_gop ops[6] = { { .kind = GOP_BEGIN, .a = GL_POLYGON } };
+        struct cs_gop ops[6] = { { .kind = GOP_BEGIN, .a = RECT_MODE } };
         for (int k = 0; k < 4; k++)
             ops[1 + k] = (struct cs_gop){ .kind = GOP_VERTEX, .f = { xy[k][0], xy[k][1], 0, 1 } };
         ops[5] = (struct cs_gop){ .kind = GOP_END };
@@ -701,7 +708,7 @@ static void rect(const struct rect_call *r, GLfloat x1, GLfloat y1, GLfloat x2, 
         return;
     }
     g->next_source = CS_SOURCE_IMMEDIATE;
-    cs_geom_begin(c, g, GL_POLYGON, CS_PLAN_EMULATE, false);
+    cs_geom_begin(c, g, RECT_MODE, CS_PLAN_EMULATE, false);
     for (int k = 0; k < 4; k++)
         cs_geom_vertex(g, (const GLfloat[4]){ xy[k][0], xy[k][1], 0, 1 });
     cs_geom_end(c, g);
