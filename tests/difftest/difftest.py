@@ -110,7 +110,7 @@ class Runner:
         self.seen_backends = set()
 
     def command(self, side, args):
-        exe = [self.a.exe, '--seq-timeout', str(self.a.seq_timeout)] + args
+        exe = [self.a.exe, '--seq-timeout', str(self.a.seq_timeout)] + self.a.gen_args + args
         if side == 'raw':
             return exe, dict(self.env)
         if side == 'fault':
@@ -399,7 +399,8 @@ class Judge:
 
 
 def gen_text(runner, seed):
-    p = subprocess.run([runner.a.exe, '--gen', '--seed', str(seed)], capture_output=True, text=True)
+    p = subprocess.run([runner.a.exe, '--gen', '--seed', str(seed)] + runner.a.gen_args,
+                       capture_output=True, text=True)
     return p.stdout
 
 
@@ -694,6 +695,8 @@ def main():
     ap.add_argument('--driver', default='llvmpipe')
     ap.add_argument('--timeout', type=int, default=600, help='per batch process (at least 30 s a sequence)')
     ap.add_argument('--seq-timeout', type=int, default=30, help='one sequence (its own alarm)')
+    ap.add_argument('--exact-filtering', action='store_true',
+                    help='generate cube sampling the spec fixes and Mesa honours (dt_gen.c)')
     ap.add_argument('--shrink', action='store_true')
     ap.add_argument('--shrink-max', type=int, default=5)
     ap.add_argument('--out')
@@ -706,6 +709,7 @@ def main():
     ap.add_argument('--reproducer-max', type=int, default=0)
     ap.add_argument('--reproducer-has')
     a = ap.parse_intermixed_args()
+    a.gen_args = ['--exact-filtering'] if a.exact_filtering else []
     try:
         return {'run': cmd_run, 'replay': cmd_replay, 'shrink': cmd_shrink}[a.command](a)
     except BackendMissing as e:

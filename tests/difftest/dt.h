@@ -47,6 +47,9 @@ struct dt_buf { char *p; size_t len, cap; };
 void dt_buf_printf(struct dt_buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void dt_buf_free(struct dt_buf *b);
 void dt_generate(uint64_t seed, struct dt_buf *out);
+/* --exact-filtering: cube maps are only sampled in ways whose result the spec fixes and Mesa
+ * honours (wrap CLAMP_TO_EDGE, MIN_FILTER = MAG_FILTER, NEAREST or LINEAR), see dt_gen.c. */
+extern int dt_gen_exact_filtering;
 
 /* ---- execution ---- */
 struct dt_exec_opts {

@@ -191,6 +191,32 @@ struct gen {
 
 #define OUT(g, ...) dt_buf_printf((g)->out, __VA_ARGS__)
 
+/* The exact-filtering profile (--exact-filtering), for comparing an emulation with the host.
+ * Two things make a correct emulation through 2D textures differ from Mesa's cube maps
+ * without either being a bug of the emulation:
+ *   - Mesa samples cube maps with CLAMP_TO_EDGE whatever TEXTURE_WRAP_S/T say, where
+ *     ARB_texture_cube_map's issues say "all OpenGL texture wrap modes should be supported"
+ *     (a Mesa finding, src/backends/tests/clip/findings/cube-wrap-ignored-by-mesa.seq);
+ *   - the level of detail: GL 1.3 3.8.7 lets rho be approximated ("max{m_u, m_v} <= f(x, y)
+ *     <= m_u + m_v"); the host's cube rho (from the direction's derivatives) and its 2D rho
+ *     (from s/q and t/q) pick other levels, or the other of MIN and MAG, near a switch
+ *     (findings/cube-lod-approximation.seq).
+ * So in this profile every cube object the sequence binds or builds gets WRAP_S/T
+ * CLAMP_TO_EDGE and MIN_FILTER = MAG_FILTER in {NEAREST, LINEAR}; a cube TexParameter of those
+ * sets them the same way, or (1 in 10) passes an invalid value, for the errors.  Everything
+ * else is generated as usual.  Mipmapped and wrapped cube sampling under emulation is judged
+ * by the conformance suite instead (per-face mipmaps, filters), not by this comparison. */
+int dt_gen_exact_filtering;
+
+static void g_exact_cube_params(struct gen *g)
+{
+    const char *f = dt_chance(&g->r, 50) ? "GL_NEAREST" : "GL_LINEAR";
+    OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_MIN_FILTER %s\n", f);
+    OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_MAG_FILTER %s\n", f);
+    OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_WRAP_S GL_CLAMP_TO_EDGE\n");
+    OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_WRAP_T GL_CLAMP_TO_EDGE\n");
+}
+
 static int g_pow2(struct gen *g) { return 1 << dt_below(&g->r, 5); }   /* 1..16 */
 
 static double rnd3(struct gen *g, double lo, double hi)
@@ -263,7 +289,7 @@ static void g_full_cube(struct gen *g)
                 ifmt, s, s, dt_below(&g->r, 1000));
         }
     }
-    if (mip)
+    if (mip && !dt_gen_exact_filtering)
         OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_MIN_FILTER %s\n",
             dt_chance(&g->r, 50) ? "GL_LINEAR_MIPMAP_LINEAR" : "GL_NEAREST_MIPMAP_NEAREST");
 }
@@ -300,6 +326,16 @@ static void g_texparam(struct gen *g)
 {
     const char *target = PICK(&g->r, w_tex_target);
     const char *pname = PICK(&g->r, w_tex_pname);
+    if (dt_gen_exact_filtering && strcmp(target, "GL_TEXTURE_CUBE_MAP") == 0 &&
+        (strstr(pname, "FILTER") || !strcmp(pname, "GL_TEXTURE_WRAP_S") ||
+         !strcmp(pname, "GL_TEXTURE_WRAP_T"))) {
+        if (dt_chance(&g->r, 10))
+            OUT(g, "TexParameteri %s %s %s\n", target, pname,
+                strstr(pname, "WRAP") ? "GL_LINEAR" : "0x1234");
+        else
+            g_exact_cube_params(g);
+        return;
+    }
     if (strcmp(pname, "GL_TEXTURE_MIN_FILTER") == 0)
         OUT(g, "TexParameteri %s %s %s\n", target, pname, PICK(&g->r, w_min_filter));
     else if (strcmp(pname, "GL_TEXTURE_MAG_FILTER") == 0)
@@ -356,6 +392,8 @@ static void g_bind(struct gen *g)
     if (strcmp(t, "GL_TEXTURE_CUBE_MAP") == 0 && name)
         g->cube = name;
     OUT(g, "BindTexture %s %d\n", t, name);
+    if (dt_gen_exact_filtering && strcmp(t, "GL_TEXTURE_CUBE_MAP") == 0)
+        g_exact_cube_params(g);
 }
 
 static void g_enable(struct gen *g)
@@ -607,6 +645,8 @@ static void g_prelude(struct gen *g)
     if (dt_chance(&g->r, 80))
         OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_MIN_FILTER %s\n",
             dt_chance(&g->r, 50) ? "GL_NEAREST" : "GL_LINEAR");
+    if (dt_gen_exact_filtering)
+        g_exact_cube_params(g);
     OUT(g, "Enable GL_TEXTURE_CUBE_MAP\n");
     if (dt_chance(&g->r, 75)) {
         const char *mode = dt_chance(&g->r, 65) ? "GL_REFLECTION_MAP" : "GL_NORMAL_MAP";

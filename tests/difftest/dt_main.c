@@ -278,7 +278,7 @@ static int usage(void)
 {
     fprintf(stderr, "usage: cubeshim-difftest [--seed S] [--count N] [--seeds A,B,...] [--gen] [--replay FILE|-]\n"
                     "                         [--mask] [--notes] [--png DIR] [--no-image] [--no-fork]\n"
-                    "                         [--seq-timeout SECONDS]\n");
+                    "                         [--seq-timeout SECONDS] [--exact-filtering]\n");
     return 2;
 }
 
@@ -304,6 +304,7 @@ static int parse_args(int argc, char **argv, struct options *o)
         } else if (!strcmp(a, "--png") && v) {
             o->png = v, k++;
         } else if (!strcmp(a, "--gen")) o->gen = 1;
+        else if (!strcmp(a, "--exact-filtering")) dt_gen_exact_filtering = 1;
         else if (!strcmp(a, "--mask")) o->x.mask = 1;
         else if (!strcmp(a, "--notes")) o->x.notes = 1;
         else if (!strcmp(a, "--no-image")) o->image = 0;
