@@ -404,6 +404,57 @@ CT_TEST(apply, modulate_with_primary_colour, CT_RENDER, SEC_APPLY,
     ct_compare(e, 2, CT_W * CT_H, "modulate");
 }
 
+/* ---- wrap modes apply on the selected face ---------------------------------------------------- */
+
+#define WRAP_QUOTE                                                                              \
+    "the (s,t) ... is used to find a texture value in the determined face's two-dimensional "   \
+    "texture image using the rules given in sections 3.8.5 through 3.8.7 (OpenGL 1.3, 3.8.6); " \
+    "ARB_texture_cube_map issues: \"all OpenGL texture wrap modes should be supported though "  \
+    "some modes are clearly inappropriate for cube maps\""
+
+/* Each face 4x4: column i = 0 white, columns 1..3 black, GL_LINEAR, and one direction per quad
+ * on +Z with s = 0.9375, t = 0.5 (rx = 0.875, ry = 0, rz = 1: sc = rx, tc = -ry).  Then
+ * u = 4 s - 1/2 = 3.25: texels i0 = 3 and i1 = 4 with weight 1/4 for i1.  REPEAT wraps i1 to
+ * column 0 (white): 0.25; CLAMP_TO_EDGE clamps it to column 3 (black): 0.  t = 0.5 sits
+ * between rows 1 and 2, which are alike. */
+static void wrap_probe(GLenum wrap, double expect, const char *label)
+{
+    unsigned char face[4][4][4];
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 4; i++) {
+            unsigned char v = i == 0 ? 255 : 0;
+            face[j][i][0] = face[j][i][1] = face[j][i][2] = v;
+            face[j][i][3] = 255;
+        }
+    ct_window_projection();
+    for (int f = 0; f < 6; f++)
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X_EXT + (GLenum)f, 0, GL_RGBA, 4, 4, 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, face);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP_EXT, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP_EXT, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP_EXT, GL_TEXTURE_WRAP_S, (GLint)wrap);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP_EXT, GL_TEXTURE_WRAP_T, (GLint)wrap);
+    glEnable(GL_TEXTURE_CUBE_MAP_EXT);
+    const double r[3] = { 0.875, 0.0, 1.0 };
+    ct_quad_dir(8, 8, 56, 56, r);
+    check_gl_error(GL_NO_ERROR);
+    struct ct_expect *e = ct_expect_new();
+    unsigned char c[4];
+    ct_double_to_rgba((const double[4]){ expect, expect, expect, 1.0 }, c);
+    ct_expect_rect(e, 8, 8, 56, 56, c);
+    ct_compare(e, 2, 48 * 48, label);
+}
+
+CT_TEST(apply, wrap_clamp_to_edge_on_face, CT_RENDER, SEC_APPLY " (OpenGL 1.3, 3.8.6)", WRAP_QUOTE)
+{
+    wrap_probe(GL_CLAMP_TO_EDGE, 0.0, "clamp_to_edge");
+}
+
+CT_TEST(apply, wrap_repeat_on_face, CT_FINDING, SEC_APPLY " (OpenGL 1.3, 3.8.6)", WRAP_QUOTE)
+{
+    wrap_probe(GL_REPEAT, 0.25, "repeat");
+}
+
 CT_SECTION(apply,
     CT_REF(apply, selects_positive_x), CT_REF(apply, selects_negative_x),
     CT_REF(apply, selects_positive_y), CT_REF(apply, selects_negative_y),
@@ -426,4 +477,6 @@ CT_SECTION(apply,
     CT_REF(apply, cube_over_all_every_unit),
     CT_REF(apply, disabled_cube_leaves_2d_every_unit),
     CT_REF(apply, incomplete_cube_beside_2d_disables_every_unit),
-    CT_REF(apply, modulate_with_primary_colour));
+    CT_REF(apply, modulate_with_primary_colour),
+    CT_REF(apply, wrap_clamp_to_edge_on_face),
+    CT_REF(apply, wrap_repeat_on_face));

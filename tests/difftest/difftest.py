@@ -589,8 +589,47 @@ def report(a, runner, judge, counts, results, secs):
                 ('first divergence', desc[:300])], lines)
     if a.expect_failures:
         return judge_control(a, fails, last_reproducer)
-    print('PASS' if not fails else 'FAIL: %d diverging sequences' % len(fails))
-    return 1 if fails else 0
+    fails, bad = judge_known(a, fails)
+    print('PASS' if not fails and not bad else 'FAIL: %d diverging sequences' % len(fails))
+    return 1 if fails or bad else 0
+
+
+def read_known(path):
+    """--known FILE: the open divergences, one per line, `SEED CLASS SIGNATURE... # why`."""
+    known = {}
+    with open(path) as f:
+        for n, line in enumerate(f, 1):
+            body, _, why = line.partition('#')
+            words = body.split()
+            if not words:
+                continue
+            if len(words) < 3 or not words[0].isdigit() or not why.strip():
+                sys.exit('cubeshim: error: %s:%d: expected "SEED CLASS SIGNATURE # why"' % (path, n))
+            known[int(words[0])] = (words[1], ' '.join(words[2:]), why.strip())
+    return known
+
+
+def judge_known(a, fails):
+    """Divergences listed in --known are open bugs: reported as such, not failed; each must
+    still diverge in the listed way (a fixed one fails the run until it leaves the list), and
+    any divergence not listed fails."""
+    if not a.known:
+        return fails, 0
+    known = {k: v for k, v in read_known(a.known).items() if a.seed <= k < a.seed + a.count}
+    new, seen = [], set()
+    for r in fails:
+        k = known.get(r[0])
+        if k and k[0] == r[1] and k[1] == r[4]:
+            seen.add(r[0])
+            print('KNOWN OPEN: seed %d %s %s: %s' % (r[0], r[1], r[4], k[2]))
+        else:
+            new.append(r)
+    gone = sorted(set(known) - seen)
+    for k in gone:
+        print('FAIL: seed %d no longer diverges as %s %s: take it off %s' % (
+            k, known[k][0], known[k][1], a.known))
+    print('%d known open divergences (%s), %d new' % (len(seen), a.known, len(new)))
+    return new, len(gone)
 
 
 def judge_control(a, fails, reproducer):
@@ -697,6 +736,7 @@ def main():
     ap.add_argument('--seq-timeout', type=int, default=30, help='one sequence (its own alarm)')
     ap.add_argument('--exact-filtering', action='store_true',
                     help='generate cube sampling the spec fixes and Mesa honours (dt_gen.c)')
+    ap.add_argument('--known', help='run: a file of open divergences (read_known)')
     ap.add_argument('--shrink', action='store_true')
     ap.add_argument('--shrink-max', type=int, default=5)
     ap.add_argument('--out')
