@@ -32,6 +32,7 @@ image are compared.  The rules (README.md says why):
 Exit 0 when no failure, 1 otherwise, 77 when the backend is not built (the layer ran another).
 """
 import argparse
+import fnmatch
 import base64
 import os
 import re
@@ -595,7 +596,10 @@ def report(a, runner, judge, counts, results, secs):
 
 
 def read_known(path):
-    """--known FILE: the open divergences, one per line, `SEED CLASS SIGNATURE... # why`."""
+    """--known FILE: the open divergences, one per line, `SEED CLASS SIGNATURE... # why`.
+    CLASS and SIGNATURE are fnmatch patterns; a CLASS written `~PATTERN` is a divergence that
+    does not show on every run (the host's image depends on heap addresses, README), so its
+    absence does not fail the run."""
     known = {}
     with open(path) as f:
         for n, line in enumerate(f, 1):
@@ -619,12 +623,12 @@ def judge_known(a, fails):
     new, seen = [], set()
     for r in fails:
         k = known.get(r[0])
-        if k and k[0] == r[1] and k[1] == r[4]:
+        if k and fnmatch.fnmatchcase(r[1], k[0].lstrip('~')) and fnmatch.fnmatchcase(r[4], k[1]):
             seen.add(r[0])
             print('KNOWN OPEN: seed %d %s %s: %s' % (r[0], r[1], r[4], k[2]))
         else:
             new.append(r)
-    gone = sorted(set(known) - seen)
+    gone = sorted(k for k in set(known) - seen if not known[k][0].startswith('~'))
     for k in gone:
         print('FAIL: seed %d no longer diverges as %s %s: take it off %s' % (
             k, known[k][0], known[k][1], a.known))
