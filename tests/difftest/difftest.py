@@ -444,8 +444,16 @@ def op_name(seq, where):
     return None
 
 
+def shrink_key(seq, where, desc):
+    """What a shrink keeps: the op name, or for the image the rule's verdict, so that a
+    coverage divergence does not shrink into an unrelated pixel one ('image:coverage')."""
+    if where == 'image':
+        return 'image:' + ('coverage' if not desc.endswith('coverage differs at 0') else 'pixels')
+    return op_name(seq, where)
+
+
 def shrink(runner, judge, text, want, log=print):
-    """want = (class, op name or 'image'/'crash'): the divergence to keep while shrinking."""
+    """want = (class, shrink_key): the divergence to keep while shrinking."""
     backend = judge.backend
 
     def fails(cands):
@@ -455,8 +463,8 @@ def shrink(runner, judge, text, want, log=print):
         idx = [i for i in range(len(cands)) if i in raw and i in oth]
         got = judge.judge_many([raw[i] for i in idx], [oth[i] for i in idx],
                                [('text', '\n'.join(cands[i])) for i in idx])
-        for i, (cls, where, _) in zip(idx, got):
-            if (cls, op_name(raw[i], where)) == want:
+        for i, (cls, where, desc) in zip(idx, got):
+            if (cls, shrink_key(raw[i], where, desc)) == want:
                 return i
         return None
 
@@ -574,7 +582,7 @@ def report(a, runner, judge, counts, results, secs):
         s, _, where, desc, _ = rs[0]
         text = gen_text(runner, s)
         raw1 = runner.seeds('raw', s, 1)[0].get(s, Seq(0))
-        lines = shrink(runner, judge, text, (cls, op_name(raw1, where)),
+        lines = shrink(runner, judge, text, (cls, shrink_key(raw1, where, desc)),
                        log=lambda m: print(m, file=sys.stderr))
         print('minimal reproducer, seed %d [%s %s], %d of %d ops:' % (
             s, cls, sig, len(lines), len(op_lines(text))))
@@ -664,7 +672,7 @@ def cmd_shrink(a):
     print('seed %d: %s at %s: %s' % (a.seed, cls, where, desc))
     if cls == 'ok' or cls.startswith('host-deviation'):
         return 0
-    lines = shrink(runner, judge, text, (cls, op_name(raw, where)),
+    lines = shrink(runner, judge, text, (cls, shrink_key(raw, where, desc)),
                    log=lambda m: print(m, file=sys.stderr))
     out = '# name: %s\n# why: %s\n# seed: %d\n# backend: %s\n%s# class: %s\n# first divergence: %s\n%s\n' % (
         a.save or 'seed-%d' % a.seed, a.why or '', a.seed, side_b(a),
