@@ -399,7 +399,22 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
     }
 }
 
-/* Every point the split made on the triangle's own edges, edge by edge in canonical order. */
+/* Is split vertex i a corner of some piece?  The merge drops the edge points where the face
+ * tuple does not change (clip_split.h); those are drawn nowhere. */
+static bool in_pieces(const struct clip_split *s, size_t i)
+{
+    for (size_t p = 0; p < s->npiece; p++)
+        for (unsigned k = 0; k < s->piece[p].count; k++)
+            if (s->poly[s->piece[p].first + k] == i)
+                return true;
+    return false;
+}
+
+/* Every point of the pieces on the triangle's own edges, edge by edge in canonical order.
+ * Only the points drawn: the slivers are those between the line and the pieces' own edges,
+ * and a dropped point between two drawn ones would make place_on_edge judge two half-slivers
+ * that no piece has instead of the one sliver the host rasterizes (regress/
+ * clip-dropped-edge-point-coverage). */
 static void place_edge_points(const struct clip_draw *d, const size_t tri[3], struct clip_split *s)
 {
     for (unsigned a = 0; a < 3; a++)
@@ -409,7 +424,8 @@ static void place_edge_points(const struct clip_draw *d, const size_t tri[3], st
             struct clip_recipe *pt[CLIP_MAX_PLANES];
             size_t n = 0;
             for (size_t i = 0; i < s->nv && n < CLIP_MAX_PLANES; i++)
-                if (s->v[i].kind == CLIP_V_EDGE && s->v[i].a == a && s->v[i].b == b)
+                if (s->v[i].kind == CLIP_V_EDGE && s->v[i].a == a && s->v[i].b == b &&
+                    in_pieces(s, i))
                     pt[n++] = &s->v[i];
             for (size_t i = 1; i < n; i++)        /* by u (few points: insertion) */
                 for (size_t j = i; j > 0 && pt[j - 1]->u > pt[j]->u; j--) {
