@@ -438,6 +438,21 @@ static void place_edge_points(const struct clip_draw *d, const size_t tri[3], st
         }
 }
 
+/* A fan triangle of a piece with two equal positions (several corners of a piece at the point
+ * where a direction vanishes, which every face meets): in polygon mode FILL it makes no
+ * fragment, so it is not sent.  Besides saving work this avoids an llvmpipe bug (Mesa 22.3.6):
+ * in a GL_TRIANGLES draw of 9 vertices, one triangle followed (or preceded) by two whose
+ * positions coincide is not drawn at all (softpipe draws it; 6 or 12 vertices draw it;
+ * regress/clip-degenerate-pieces-coverage).  In LINE and POINT modes they are kept. */
+static bool zero_area(const struct clip_build *b, const struct cs_emu_vertex *p,
+                      const struct cs_emu_vertex *q, const struct cs_emu_vertex *r)
+{
+    if (b->edge_flags || b->point_mode)
+        return false;
+    return !memcmp(p->pos, q->pos, sizeof p->pos) || !memcmp(q->pos, r->pos, sizeof p->pos) ||
+           !memcmp(p->pos, r->pos, sizeof p->pos);
+}
+
 /* One triangle of a decomposed primitive: tri[0..2] in the host's order, boundary[k] the edge
  * flag of edge tri[k] -> tri[k+1] (0 for an internal diagonal), prov the vertex whose colours
  * flat shading gives it (tri[2], except in llvmpipe's quads split along 0-2). */
@@ -498,6 +513,8 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
             gen_vertex(b, d, r, tri, &s->v[s->poly[pc->first + k]], centre, prov, &gv[k],
                        back ? &gb[k] : NULL);
         for (unsigned k = 1; k + 1 < pc->count; k++) {
+            if (zero_area(b, &gv[0], &gv[k], &gv[k + 1]))
+                continue;
             unsigned corner[3] = { 0, k, k + 1 };
             for (int j = 0; j < 3; j++) {
                 unsigned at = corner[j], next = corner[(j + 1) % 3];
