@@ -323,17 +323,21 @@ static bool to_window(const struct clip_window *w, const float obj[4], double ou
     return true;
 }
 
-/* Signed distance of c from the line through p, q. */
-static double side(const double p[2], const double q[2], double cx, double cy)
+/* Side of c from the line through p, q, as the host's rasterizer evaluates it: p, q on the
+ * 1/snap grid and c a pixel centre (on it too), so in grid units the edge function is an
+ * integer, computed exactly in double (|values| < 2^26): 0 only on the line itself. */
+static double side(const double p[2], const double q[2], double cx, double cy, double snap)
 {
-    double ex = q[0] - p[0], ey = q[1] - p[1];
-    return (ex * (cy - p[1]) - ey * (cx - p[0])) / hypot(ex, ey);
+    double ex = (q[0] - p[0]) * snap, ey = (q[1] - p[1]) * snap;
+    return ex * (cy - p[1]) * snap - ey * (cx - p[0]) * snap;
 }
 
 /* Is a pixel centre on different sides of the line a-b and of the segment q1-q2 (a piece's
- * part of it, given in the same direction), or too near either to tell, over q1-q2? */
+ * part of it, given in the same direction), or exactly on either (where the host's tie rule
+ * decides), over q1-q2?  Exact (side()): a centre 1e-5 px from a-b has a firm side, and a
+ * margin there made every placement fail (regress/clip-edge-point-exact-side). */
 static bool sliver_holds_centre(const double a[2], const double b[2], const double q1[2],
-                                const double q2[2])
+                                const double q2[2], double snap)
 {
     const double margin = 1.0 / 4096;
     double fx = q2[0] - q1[0], fy = q2[1] - q1[1];
@@ -350,8 +354,8 @@ static bool sliver_holds_centre(const double a[2], const double b[2], const doub
             if ((fabs(cx - a[0]) < margin && fabs(cy - a[1]) < margin) ||
                 (fabs(cx - b[0]) < margin && fabs(cy - b[1]) < margin))
                 continue;                 /* the triangle's own vertex: the same for both */
-            double d1 = side(a, b, cx, cy), d2 = side(q1, q2, cx, cy);
-            if (fabs(d1) < margin || fabs(d2) < margin || (d1 > 0) != (d2 > 0))
+            double d1 = side(a, b, cx, cy, snap), d2 = side(q1, q2, cx, cy, snap);
+            if (d1 == 0 || d2 == 0 || (d1 > 0) != (d2 > 0))
                 return true;
         }
     }
@@ -384,7 +388,8 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
             double u = u0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * step;
             if (!(u > prev_u && u < next_u) || !edge_window(w, pa, pb, u, P))
                 continue;
-            if (!sliver_holds_centre(A, B, prev, P) && !sliver_holds_centre(A, B, P, B)) {
+            if (!sliver_holds_centre(A, B, prev, P, w->snap) &&
+                !sliver_holds_centre(A, B, P, B, w->snap)) {
                 best = u;
                 break;
             }
