@@ -251,7 +251,11 @@ static bool quad_rule(const struct clip_ctx *x, const struct cs_emu_plan *p, uns
 static bool quads_along_02(struct clip_ctx *x, const struct cs_emu_plan *p,
                            const struct cs_emu_prims *g, const struct host_state *hs)
 {
-    return g->mode == GL_QUADS && quad_rule(x, p, g->source, g->v, g->n, hs);
+    /* Only the vertices of whole quads reach the host's clip test (GL 1.x 2.6.1: an
+     * incomplete last quad is ignored; Mesa trims it before drawing): a trailing vertex
+     * outside the volume does not send the draw down the draw module's path
+     * (regress/clip-quads-trailing-vertex-split). */
+    return g->mode == GL_QUADS && quad_rule(x, p, g->source, g->v, g->n & ~(size_t)3, hs);
 }
 
 /* ------------------------------------------------------------------------------------------ */
