@@ -323,17 +323,21 @@ static bool to_window(const struct clip_window *w, const float obj[4], double ou
     return true;
 }
 
-/* Signed distance of c from the line through p, q. */
-static double side(const double p[2], const double q[2], double cx, double cy)
+/* Side of c from the line through p, q, as the host's rasterizer evaluates it: p, q on the
+ * 1/snap grid and c a pixel centre (on it too), so in grid units the edge function is an
+ * integer, computed exactly in double (|values| < 2^26): 0 only on the line itself. */
+static double side(const double p[2], const double q[2], double cx, double cy, double snap)
 {
-    double ex = q[0] - p[0], ey = q[1] - p[1];
-    return (ex * (cy - p[1]) - ey * (cx - p[0])) / hypot(ex, ey);
+    double ex = (q[0] - p[0]) * snap, ey = (q[1] - p[1]) * snap;
+    return ex * (cy - p[1]) * snap - ey * (cx - p[0]) * snap;
 }
 
 /* Is a pixel centre on different sides of the line a-b and of the segment q1-q2 (a piece's
- * part of it, given in the same direction), or too near either to tell, over q1-q2? */
+ * part of it, given in the same direction), or exactly on either (where the host's tie rule
+ * decides), over q1-q2?  Exact (side()): a centre 1e-5 px from a-b has a firm side, and a
+ * margin there made every placement fail (regress/clip-edge-point-exact-side). */
 static bool sliver_holds_centre(const double a[2], const double b[2], const double q1[2],
-                                const double q2[2])
+                                const double q2[2], double snap)
 {
     const double margin = 1.0 / 4096;
     double fx = q2[0] - q1[0], fy = q2[1] - q1[1];
@@ -350,8 +354,8 @@ static bool sliver_holds_centre(const double a[2], const double b[2], const doub
             if ((fabs(cx - a[0]) < margin && fabs(cy - a[1]) < margin) ||
                 (fabs(cx - b[0]) < margin && fabs(cy - b[1]) < margin))
                 continue;                 /* the triangle's own vertex: the same for both */
-            double d1 = side(a, b, cx, cy), d2 = side(q1, q2, cx, cy);
-            if (fabs(d1) < margin || fabs(d2) < margin || (d1 > 0) != (d2 > 0))
+            double d1 = side(a, b, cx, cy, snap), d2 = side(q1, q2, cx, cy, snap);
+            if (d1 == 0 || d2 == 0 || (d1 > 0) != (d2 > 0))
                 return true;
         }
     }
@@ -384,7 +388,8 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
             double u = u0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * step;
             if (!(u > prev_u && u < next_u) || !edge_window(w, pa, pb, u, P))
                 continue;
-            if (!sliver_holds_centre(A, B, prev, P) && !sliver_holds_centre(A, B, P, B)) {
+            if (!sliver_holds_centre(A, B, prev, P, w->snap) &&
+                !sliver_holds_centre(A, B, P, B, w->snap)) {
                 best = u;
                 break;
             }
@@ -399,7 +404,22 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
     }
 }
 
-/* Every point the split made on the triangle's own edges, edge by edge in canonical order. */
+/* Is split vertex i a corner of some piece?  The merge drops the edge points where the face
+ * tuple does not change (clip_split.h); those are drawn nowhere. */
+static bool in_pieces(const struct clip_split *s, size_t i)
+{
+    for (size_t p = 0; p < s->npiece; p++)
+        for (unsigned k = 0; k < s->piece[p].count; k++)
+            if (s->poly[s->piece[p].first + k] == i)
+                return true;
+    return false;
+}
+
+/* Every point of the pieces on the triangle's own edges, edge by edge in canonical order.
+ * Only the points drawn: the slivers are those between the line and the pieces' own edges,
+ * and a dropped point between two drawn ones would make place_on_edge judge two half-slivers
+ * that no piece has instead of the one sliver the host rasterizes (regress/
+ * clip-dropped-edge-point-coverage). */
 static void place_edge_points(const struct clip_draw *d, const size_t tri[3], struct clip_split *s)
 {
     for (unsigned a = 0; a < 3; a++)
@@ -409,7 +429,8 @@ static void place_edge_points(const struct clip_draw *d, const size_t tri[3], st
             struct clip_recipe *pt[CLIP_MAX_PLANES];
             size_t n = 0;
             for (size_t i = 0; i < s->nv && n < CLIP_MAX_PLANES; i++)
-                if (s->v[i].kind == CLIP_V_EDGE && s->v[i].a == a && s->v[i].b == b)
+                if (s->v[i].kind == CLIP_V_EDGE && s->v[i].a == a && s->v[i].b == b &&
+                    in_pieces(s, i))
                     pt[n++] = &s->v[i];
             for (size_t i = 1; i < n; i++)        /* by u (few points: insertion) */
                 for (size_t j = i; j > 0 && pt[j - 1]->u > pt[j]->u; j--) {
@@ -420,6 +441,21 @@ static void place_edge_points(const struct clip_draw *d, const size_t tri[3], st
             if (n)
                 place_on_edge(d->window, d->v[tri[a]].pos, d->v[tri[b]].pos, pt, n);
         }
+}
+
+/* A fan triangle of a piece with two equal positions (several corners of a piece at the point
+ * where a direction vanishes, which every face meets): in polygon mode FILL it makes no
+ * fragment, so it is not sent.  Besides saving work this avoids an llvmpipe bug (Mesa 22.3.6):
+ * in a GL_TRIANGLES draw of 9 vertices, one triangle followed (or preceded) by two whose
+ * positions coincide is not drawn at all (softpipe draws it; 6 or 12 vertices draw it;
+ * regress/clip-degenerate-pieces-coverage).  In LINE and POINT modes they are kept. */
+static bool zero_area(const struct clip_build *b, const struct cs_emu_vertex *p,
+                      const struct cs_emu_vertex *q, const struct cs_emu_vertex *r)
+{
+    if (b->edge_flags || b->point_mode)
+        return false;
+    return !memcmp(p->pos, q->pos, sizeof p->pos) || !memcmp(q->pos, r->pos, sizeof p->pos) ||
+           !memcmp(p->pos, r->pos, sizeof p->pos);
 }
 
 /* One triangle of a decomposed primitive: tri[0..2] in the host's order, boundary[k] the edge
@@ -482,6 +518,8 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
             gen_vertex(b, d, r, tri, &s->v[s->poly[pc->first + k]], centre, prov, &gv[k],
                        back ? &gb[k] : NULL);
         for (unsigned k = 1; k + 1 < pc->count; k++) {
+            if (zero_area(b, &gv[0], &gv[k], &gv[k + 1]))
+                continue;
             unsigned corner[3] = { 0, k, k + 1 };
             for (int j = 0; j < 3; j++) {
                 unsigned at = corner[j], next = corner[(j + 1) % 3];
