@@ -23,6 +23,15 @@ void clip_face_coords(int face, const double d[3], bool centre, GLfloat out[4])
     out[3] = (GLfloat)p[2];
 }
 
+/* EXT 3.8.10: s = (sc/|ma| + 1)/2.  A direction with sc (or tc) exactly 0 over a whole
+ * primitive — (s,t) given without r, R from a zero plane — has s exactly 1/2, on the texel
+ * boundary of every even-sized face, and GL 1.3 3.8.8's NEAREST "i = floor(u)" takes the
+ * upper texel, as the host's cube sampling does.  The host's division s'/q' of our projective
+ * coordinates lands within a few ulps either side of 1/2; CLIP_TIE_BIAS (s' and t' raised by
+ * 2^-17 q', a shift of at most 2^-13 texel on a 16-texel face) makes it round as the spec
+ * does, and changes filtered colours by far less than 1/255. */
+#define CLIP_TIE_BIAS (1.0 / 131072.0)
+
 void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfloat out[4])
 {
     if (centre) {
@@ -31,10 +40,11 @@ void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfl
         out[3] = 1;
         return;
     }
-    out[0] = (GLfloat)(m[0] * d[0] + m[4] * d[1] + m[8] * d[2]);
-    out[1] = (GLfloat)(m[1] * d[0] + m[5] * d[1] + m[9] * d[2]);
+    double q = m[3] * d[0] + m[7] * d[1] + m[11] * d[2];
+    out[0] = (GLfloat)(m[0] * d[0] + m[4] * d[1] + m[8] * d[2] + CLIP_TIE_BIAS * q);
+    out[1] = (GLfloat)(m[1] * d[0] + m[5] * d[1] + m[9] * d[2] + CLIP_TIE_BIAS * q);
     out[2] = 0;
-    out[3] = (GLfloat)(m[3] * d[0] + m[7] * d[1] + m[11] * d[2]);
+    out[3] = (GLfloat)q;
 }
 
 /* ------------------------------------------------------------------------------------------ */
