@@ -27,9 +27,10 @@ void clip_face_coords(int face, const double d[3], bool centre, GLfloat out[4])
  * primitive — (s,t) given without r, R from a zero plane — has s exactly 1/2, on the texel
  * boundary of every even-sized face, and GL 1.3 3.8.8's NEAREST "i = floor(u)" takes the
  * upper texel, as the host's cube sampling does.  The host's division s'/q' of our projective
- * coordinates lands within a few ulps either side of 1/2; CLIP_TIE_BIAS (s' and t' raised by
- * 2^-17 q', a shift of at most 2^-13 texel on a 16-texel face) makes it round as the spec
- * does, and changes filtered colours by far less than 1/255. */
+ * coordinates lands within a few ulps either side of 1/2; CLIP_TIE_BIAS (s' or t' raised by
+ * 2^-17 q' at a vertex whose sc or tc is exactly 0, and only there) makes it round as the
+ * spec does.  Elsewhere the coordinates are exact: a bias everywhere would move texel edges
+ * by up to 2^-9 texel on a 256-texel face. */
 #define CLIP_TIE_BIAS (1.0 / 131072.0)
 
 void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfloat out[4])
@@ -41,8 +42,13 @@ void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfl
         return;
     }
     double q = m[3] * d[0] + m[7] * d[1] + m[11] * d[2];
-    out[0] = (GLfloat)(m[0] * d[0] + m[4] * d[1] + m[8] * d[2] + CLIP_TIE_BIAS * q);
-    out[1] = (GLfloat)(m[1] * d[0] + m[5] * d[1] + m[9] * d[2] + CLIP_TIE_BIAS * q);
+    for (int row = 0; row < 2; row++) {
+        double v = m[row] * d[0] + m[4 + row] * d[1] + m[8 + row] * d[2];
+        for (int j = 0; j < 3; j++)             /* the sc (tc) axis: in this row, not in q' */
+            if (m[4 * j + row] != 0 && m[4 * j + 3] == 0 && d[j] == 0)
+                v += CLIP_TIE_BIAS * q;
+        out[row] = (GLfloat)v;
+    }
     out[2] = 0;
     out[3] = (GLfloat)q;
 }
