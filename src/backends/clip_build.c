@@ -28,10 +28,13 @@ void clip_face_coords(int face, const double d[3], bool centre, GLfloat out[4])
  * boundary of every even-sized face, and GL 1.3 3.8.8's NEAREST "i = floor(u)" takes the
  * upper texel, as the host's cube sampling does.  The host's division s'/q' of our projective
  * coordinates lands within a few ulps either side of 1/2; CLIP_TIE_BIAS (s' or t' raised by
- * 2^-17 q' at a vertex whose sc or tc is exactly 0, and only there) makes it round as the
- * spec does.  Elsewhere the coordinates are exact: a bias everywhere would move texel edges
- * by up to 2^-9 texel on a 256-texel face. */
+ * 2^-17 q' at a vertex whose sc or tc is 0 within CLIP_TIE_ZERO |ma|, and only there) makes it
+ * round as the spec does.  (Within, not exactly: texgen and the texture matrix are computed
+ * here in double, where the host's float arithmetic may give an exact 0, e.g. NORMAL_MAP of
+ * a rotated axis-aligned normal.)  Elsewhere the coordinates are exact: a bias everywhere
+ * would move texel edges by up to 2^-9 texel on a 256-texel face. */
 #define CLIP_TIE_BIAS (1.0 / 131072.0)
+#define CLIP_TIE_ZERO (1.0 / 1048576.0)
 
 void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfloat out[4])
 {
@@ -45,7 +48,7 @@ void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfl
     for (int row = 0; row < 2; row++) {
         double v = m[row] * d[0] + m[4 + row] * d[1] + m[8 + row] * d[2];
         for (int j = 0; j < 3; j++)             /* the sc (tc) axis: in this row, not in q' */
-            if (m[4 * j + row] != 0 && m[4 * j + 3] == 0 && d[j] == 0)
+            if (m[4 * j + row] != 0 && m[4 * j + 3] == 0 && fabs(d[j]) <= CLIP_TIE_ZERO * fabs(q))
                 v += CLIP_TIE_BIAS * q;
         out[row] = (GLfloat)v;
     }
