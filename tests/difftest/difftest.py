@@ -575,6 +575,8 @@ def report(a, runner, judge, counts, results, secs):
         s, _, where, desc, _ = rs[0]
         print('  %-16s %-48s %5d  e.g. seed %d at %s: %s' % (cls, sig, len(rs), s, where,
                                                            desc[:160]))
+        if not cls.startswith('host-'):
+            print('      seeds: ' + ' '.join(str(r[0]) for r in rs[:40]))
     shrunk, last_reproducer = 0, None
     for (cls, sig), rs in sorted(groups.items(), key=lambda kv: -len(kv[1])):
         if not a.shrink or cls.startswith('host-') or shrunk >= a.shrink_max:

@@ -603,9 +603,12 @@ static void g_misc(struct gen *g)
         OUT(g, "PushAttrib %s\n", PICK(&g->r, w_attrib_mask));
     else if (x < 38)
         OUT(g, "PopAttrib\n");
-    else if (x < 44)
+    else if (x < 44) {
         OUT(g, "DeleteTextures %d %d\n", dt_chance(&g->r, 60) && g->cube ? g->cube : dt_below(&g->r, 6),
             dt_below(&g->r, 6));
+        if (dt_gen_exact_filtering)     /* a deleted bound cube leaves the default object bound */
+            g_exact_cube_params(g);
+    }
     else if (x < 48)
         OUT(g, "GenTextures %d\n", 1 + dt_below(&g->r, 3));
     else if (x < 58)

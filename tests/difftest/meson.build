@@ -20,7 +20,7 @@ dt_env = ['LP_NUM_THREADS=0']
 # raw host vs clip: a few hundred sequences (scripts/difftest runs 10^5); skips while clip is
 # not built.  raw host vs native: the native backend corrects Mesa, so every divergence must be a
 # documented host deviation.
-test('difftest-clip', dt_py, args : [dt_script, 'run'] + dt_common + ['--backend', 'clip', '--exact-filtering', '--seed', '1',
+test('difftest-clip', dt_py, args : [dt_script, 'run'] + dt_common + ['--backend', 'clip', '--exact-filtering', '--known', files('known-clip.txt'), '--seed', '1',
      '--count', '300', '--batch', '150'],
   depends : [cubeshim_lib, dt_exe, dt_fault], env : dt_env, timeout : 300, suite : 'difftest')
 test('difftest-native', dt_py, args : [dt_script, 'run'] + dt_common + ['--backend', 'native',
