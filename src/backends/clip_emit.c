@@ -133,34 +133,11 @@ void clip_emit(struct cs_context *c, struct clip_emitter *e, GLenum mode,
         cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
         return;
     }
-    GLint array_buf = 0, element_buf = 0, client_unit = GL_TEXTURE0, generic0 = 0;
-    bool v15 = c->info.major > 1 || c->info.minor >= 5, v20 = c->info.major >= 2;
-    if (v15) {
-        h->glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &array_buf);
-        h->glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &element_buf);
-    }
-    if (multitexture(c))
-        h->glGetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &client_unit);
-    h->glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
-    if (array_buf)
-        h->glBindBuffer(GL_ARRAY_BUFFER, 0);
-    if (element_buf)
-        h->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-    /* A compatibility context takes an enabled generic array 0 as the vertex position. */
-    if (v20) {
-        h->glGetVertexAttribiv(0, GL_VERTEX_ATTRIB_ARRAY_ENABLED, &generic0);
-        if (generic0)
-            h->glDisableVertexAttribArray(0);
-    }
+    struct cs_emu_client_save saved;
+    cs_emu_client_draw_begin(c, &saved);
     arrays(c, &l, e->buf, edges ? e->edges : NULL, units);
     h->glDrawArrays(mode, 0, (GLsizei)n);
-    h->glPopClientAttrib();
-    if (multitexture(c))
-        h->glClientActiveTexture((GLenum)client_unit);
-    if (array_buf)
-        h->glBindBuffer(GL_ARRAY_BUFFER, (GLuint)array_buf);
-    if (element_buf)
-        h->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, (GLuint)element_buf);
+    cs_emu_client_draw_end(c, &saved);
     e->emitted |= attrs;
 }
 

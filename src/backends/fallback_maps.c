@@ -548,6 +548,20 @@ void fb_active_unit(struct cs_context *c, unsigned unit)
         c->host->glActiveTexture(GL_TEXTURE0 + unit);
 }
 
+void fb_set_2d(struct cs_context *c, unsigned mask, bool on)
+{
+    if (!mask)
+        return;
+    GLint prev = fb_active_get(c);
+    for (unsigned u = 0; u < CS_EMU_UNITS; u++) {
+        if (mask & (1u << u)) {
+            fb_active_unit(c, u);
+            (on ? c->host->glEnable : c->host->glDisable)(GL_TEXTURE_2D);
+        }
+    }
+    fb_active_set(c, prev);
+}
+
 GLint fb_active_get(struct cs_context *c)
 {
     GLint a = GL_TEXTURE0;

@@ -110,3 +110,6 @@ void fb_env_restore(struct cs_context *c, unsigned unit, const struct fb_env *e)
 GLint fb_active_get(struct cs_context *c);
 void fb_active_set(struct cs_context *c, GLint texture_unit_enum);
 void fb_active_unit(struct cs_context *c, unsigned unit);
+/* GL_TEXTURE_2D on (or off) on the host units in mask: a unit whose map could not be built
+ * draws untextured between the plan's begin and end. */
+void fb_set_2d(struct cs_context *c, unsigned mask, bool on);

@@ -462,21 +462,6 @@ static bool units_fit(struct cs_context *c, const struct cs_emu_plan *p, unsigne
 /* ---------------------------------------------------------------------------------------- */
 /* The backend */
 
-/* Units whose maps could not be built draw untextured: 2D off between begin and end. */
-static void set_2d(struct cs_context *c, unsigned mask, bool on)
-{
-    if (!mask)
-        return;
-    GLint prev = fb_active_get(c);
-    for (unsigned u = 0; u < CS_EMU_UNITS; u++) {
-        if (mask & (1u << u)) {
-            fb_active_unit(c, u);
-            (on ? c->host->glEnable : c->host->glDisable)(GL_TEXTURE_2D);
-        }
-    }
-    fb_active_set(c, prev);
-}
-
 static struct pb_context *pb(struct cs_context *c)
 {
     void **slot = cs_emu_backend_data(c);
@@ -518,7 +503,7 @@ static void pb_draw(struct cs_context *c, const struct cs_emu_plan *p, const str
     }
     bool two_units = units && units_fit(c, p, units);
     cs_emu_host_begin(c, p);
-    set_2d(c, failed, false);
+    fb_set_2d(c, failed, false);
     if (!units) {
         cs_emu_emit(c, g->mode, w, g->n, attrs);
     } else if (two_units) {
@@ -527,7 +512,7 @@ static void pb_draw(struct cs_context *c, const struct cs_emu_plan *p, const str
     } else {
         draw_passes(c, p, g, w, attrs, maps, units, need, hc, k);
     }
-    set_2d(c, failed, true);
+    fb_set_2d(c, failed, true);
     cs_emu_host_end(c, p);
 }
 

@@ -162,21 +162,6 @@ static void host_gen_off(struct cs_context *c, unsigned mask, const struct host_
     fb_active_set(c, prev);
 }
 
-/* Units whose map could not be built draw untextured: 2D off between begin and end. */
-static void set_2d(struct cs_context *c, unsigned mask, bool on)
-{
-    if (!mask)
-        return;
-    GLint prev = fb_active_get(c);
-    for (unsigned u = 0; u < CS_EMU_UNITS; u++) {
-        if (mask & (1u << u)) {
-            fb_active_unit(c, u);
-            (on ? c->host->glEnable : c->host->glDisable)(GL_TEXTURE_2D);
-        }
-    }
-    fb_active_set(c, prev);
-}
-
 /* ---------------------------------------------------------------------------------------- */
 /* The backend */
 
@@ -225,11 +210,11 @@ static void sm_draw(struct cs_context *c, const struct cs_emu_plan *p, const str
     for (unsigned u = 0; u < CS_EMU_UNITS; u++)
         if (maps[u])
             cs_emu_host_bind(c, u, maps[u]->tex[0]);
-    set_2d(c, failed, false);
+    fb_set_2d(c, failed, false);
     host_gen_on(c, host_gen, saved);
     cs_emu_emit(c, g->mode, v, g->n, attrs);
     host_gen_off(c, host_gen, saved);
-    set_2d(c, failed, true);
+    fb_set_2d(c, failed, true);
     cs_emu_host_end(c, p);
 }
 

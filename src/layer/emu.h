@@ -158,6 +158,15 @@ void cs_emu_host_end(struct cs_context *c, const struct cs_emu_plan *p);
 void cs_emu_emit(struct cs_context *c, GLenum mode, const struct cs_emu_vertex *v, size_t n,
                  unsigned attrs);
 
+/** The bracket around a host draw from the layer's own client memory, for cs_emu_emit() and a
+ * backend's own emission: begin saves the host's ARRAY/ELEMENT_ARRAY buffer bindings (and
+ * unbinds them), its client active texture and its client vertex-array state, and disables
+ * generic array 0 (a compatibility context takes it as the position); end gives all of it
+ * back.  Between them the caller sets its arrays and draws. */
+struct cs_emu_client_save { GLint array_buf, element_buf, client_unit; };
+void cs_emu_client_draw_begin(struct cs_context *c, struct cs_emu_client_save *s);
+void cs_emu_client_draw_end(struct cs_context *c, const struct cs_emu_client_save *s);
+
 /* ---------------------------------------------------------------------------------------- */
 /* What an emulating backend provides */
 

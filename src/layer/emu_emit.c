@@ -216,25 +216,8 @@ void cs_emu_emit(struct cs_context *c, GLenum mode, const struct cs_emu_vertex *
         return;
     }
     const struct cs_host *h = c->host;
-    GLint array_buf = 0, element_buf = 0, client_unit = GL_TEXTURE0, generic0 = 0;
-    bool vbo = g->version >= 15;
-    if (vbo) {
-        h->glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &array_buf);
-        h->glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &element_buf);
-    }
-    if (multitexture(c))
-        h->glGetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &client_unit);
-    h->glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
-    if (array_buf)
-        h->glBindBuffer(GL_ARRAY_BUFFER, 0);
-    if (element_buf)
-        h->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-    /* A compatibility context takes an enabled generic array 0 as the vertex position. */
-    if (g->version >= 20) {
-        h->glGetVertexAttribiv(0, GL_VERTEX_ATTRIB_ARRAY_ENABLED, &generic0);
-        if (generic0)
-            h->glDisableVertexAttribArray(0);
-    }
+    struct cs_emu_client_save saved;
+    cs_emu_client_draw_begin(c, &saved);
     set_arrays(c, g, v, n, attrs);
     set_texcoord_arrays(c, g, v, attrs);
     const GLuint *idx = NULL;
@@ -244,12 +227,42 @@ void cs_emu_emit(struct cs_context *c, GLenum mode, const struct cs_emu_vertex *
         h->glDrawElements(mode, (GLsizei)n, GL_UNSIGNED_INT, idx);
     else
         h->glDrawArrays(mode, 0, (GLsizei)n);
+    cs_emu_client_draw_end(c, &saved);
+    g->emitted |= attrs;
+}
+
+void cs_emu_client_draw_begin(struct cs_context *c, struct cs_emu_client_save *s)
+{
+    const struct cs_host *h = c->host;
+    *s = (struct cs_emu_client_save){ 0, 0, GL_TEXTURE0 };
+    if (c->info.major > 1 || c->info.minor >= 5) {
+        h->glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &s->array_buf);
+        h->glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &s->element_buf);
+    }
+    if (multitexture(c))
+        h->glGetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &s->client_unit);
+    h->glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    if (s->array_buf)
+        h->glBindBuffer(GL_ARRAY_BUFFER, 0);
+    if (s->element_buf)
+        h->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    /* A compatibility context takes an enabled generic array 0 as the vertex position. */
+    if (c->info.major >= 2) {
+        GLint generic0 = 0;
+        h->glGetVertexAttribiv(0, GL_VERTEX_ATTRIB_ARRAY_ENABLED, &generic0);
+        if (generic0)
+            h->glDisableVertexAttribArray(0);
+    }
+}
+
+void cs_emu_client_draw_end(struct cs_context *c, const struct cs_emu_client_save *s)
+{
+    const struct cs_host *h = c->host;
     h->glPopClientAttrib();
     if (multitexture(c))
-        h->glClientActiveTexture((GLenum)client_unit);
-    if (array_buf)
-        h->glBindBuffer(GL_ARRAY_BUFFER, (GLuint)array_buf);
-    if (element_buf)
-        h->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, (GLuint)element_buf);
-    g->emitted |= attrs;
+        h->glClientActiveTexture((GLenum)s->client_unit);
+    if (s->array_buf)
+        h->glBindBuffer(GL_ARRAY_BUFFER, (GLuint)s->array_buf);
+    if (s->element_buf)
+        h->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, (GLuint)s->element_buf);
 }
