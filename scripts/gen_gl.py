@@ -286,30 +286,21 @@ def gen_dispatch(cmds, names, groups, intercept, out):
             ret = '' if cmd.ret == 'void' else 'return '
             c.write('static %s GLAPIENTRY lazy_%s(%s)\n{\n    %scs_lazy_enter("%s")->%s(%s);\n}\n'
                     % (cmd.ret, s, cmd.proto_params(), ret, s, s, cmd.call_args()))
-        # Missing entries: what a slot calls when the host has no such function.
-        for s in slots:
-            cmd = cmds[s]
-            body = '    cs_missing("%s");\n' % s
-            if cmd.ret != 'void':
-                body += '    return (%s)0;\n' % cmd.ret
-            c.write('static %s GLAPIENTRY missing_%s(%s)\n{\n%s}\n'
-                    % (cmd.ret, s, cmd.proto_params(), body))
-        c.write('\nstatic const struct cs_dispatch missing_dispatch = {\n')
-        for s in slots:
-            c.write('    .%s = missing_%s,\n' % (s, s))
-        c.write('};\n\n')
-        # Refusing entries: commands illegal between Begin and End (GL 1.5, 2.6.3).
-        for s in slots:
-            cmd = cmds[s]
-            body = '    cs_refuse_in_begin("%s");\n' % s
-            if cmd.ret != 'void':
-                body += '    return (%s)0;\n' % cmd.ret
-            c.write('static %s GLAPIENTRY refuse_%s(%s)\n{\n%s}\n'
-                    % (cmd.ret, s, cmd.proto_params(), body))
-        c.write('\nconst struct cs_dispatch cs_refuse_dispatch = {\n')
-        for s in slots:
-            c.write('    .%s = refuse_%s,\n' % (s, s))
-        c.write('};\n\n')
+        # Missing entries: what a slot calls when the host has no such function.  Refusing
+        # entries: commands illegal between Begin and End (GL 1.5, 2.6.3).
+        for prefix, handler, table in (('missing', 'cs_missing', 'static const struct cs_dispatch missing_dispatch'),
+                                       ('refuse', 'cs_refuse_in_begin', 'const struct cs_dispatch cs_refuse_dispatch')):
+            for s in slots:
+                cmd = cmds[s]
+                body = '    %s("%s");\n' % (handler, s)
+                if cmd.ret != 'void':
+                    body += '    return (%s)0;\n' % cmd.ret
+                c.write('static %s GLAPIENTRY %s_%s(%s)\n{\n%s}\n'
+                        % (cmd.ret, prefix, s, cmd.proto_params(), body))
+            c.write('\n%s = {\n' % table)
+            for s in slots:
+                c.write('    .%s = %s_%s,\n' % (s, prefix, s))
+            c.write('};\n\n')
         c.write('\nconst struct cs_dispatch cs_lazy_dispatch = {\n')
         for s in slots:
             c.write('    .%s = lazy_%s,\n' % (s, s))
