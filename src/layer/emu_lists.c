@@ -627,17 +627,20 @@ static void GLAPIENTRY h_glNewList(GLuint list, GLenum mode)
         return;
     /* 5.4: "NewList ... INVALID_VALUE if list is zero ... INVALID_ENUM if mode is not COMPILE
      * or COMPILE_AND_EXECUTE ... INVALID_OPERATION if NewList is called while a display list
-     * is being constructed". */
+     * is being constructed".  When several apply, the host (Mesa) reports INVALID_OPERATION
+     * first (while compiling, its list-save dispatch refuses glNewList whatever the arguments),
+     * then INVALID_VALUE before INVALID_ENUM; the layer stands in for it (regress/
+     * clip-newlist-nested-zero, seed 5009). */
+    if (g->rec) {
+        cs_set_error(c, GL_INVALID_OPERATION, "glNewList");
+        return;
+    }
     if (list == 0) {
         cs_set_error(c, GL_INVALID_VALUE, "glNewList(list=0)");
         return;
     }
     if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) {
         cs_set_error(c, GL_INVALID_ENUM, "glNewList(mode)");
-        return;
-    }
-    if (g->rec) {
-        cs_set_error(c, GL_INVALID_OPERATION, "glNewList");
         return;
     }
     struct cs_geom_rec *r = calloc(1, sizeof *r);
