@@ -164,6 +164,18 @@ static int is_proxy(enum target_kind kind)
     return kind == KIND_PROXY_2D || kind == KIND_PROXY_CUBE;
 }
 
+/* Which of several errors a command reports is the implementation's choice (the GL names each
+ * error, not their order).  The layer stands in for the host, and Mesa checks the level's range
+ * and the border before the enums (then, for TexImage2D, a negative width or height), so these
+ * come first here too (regress/clip-teximage-level-before-type, seed 5655). */
+static int early_value_error(enum target_kind kind, int level, int border,
+                             const struct cs_tex_limits *lim)
+{
+    int cube = kind == KIND_FACE || kind == KIND_PROXY_CUBE;
+    int max = cube ? lim->max_cube_map_texture_size : lim->max_texture_size;
+    return cs_tex_max_interior_at_level(max, level) < 0 || (border != 0 && border != 1);
+}
+
 unsigned cs_teximage2d_error(unsigned target, int level, int internal_format, int width,
                              int height, int border, unsigned format, unsigned type,
                              const struct cs_tex_limits *limits, int *proxy_supported)
@@ -175,6 +187,8 @@ unsigned cs_teximage2d_error(unsigned target, int level, int internal_format, in
         *proxy_supported = 0;
     if (kind == KIND_BAD || !limits)
         return GL_INVALID_ENUM;
+    if (early_value_error(kind, level, border, limits) || width < 0 || height < 0)
+        return GL_INVALID_VALUE;
     if (!cs_internal_format_legal(internal_format))
         err = GL_INVALID_VALUE;   /* GL 1.2: "not 1, 2, 3, 4, or one of the accepted ..." */
     else
@@ -194,6 +208,8 @@ unsigned cs_copyteximage2d_error(unsigned target, int level, int internal_format
     int supported;
     if ((kind != KIND_2D && kind != KIND_FACE) || !limits)
         return GL_INVALID_ENUM;
+    if (early_value_error(kind, level, border, limits))
+        return GL_INVALID_VALUE;
     /* GL 1.3, 3.8.2: "internalformat may not be specified as 1, 2, 3, or 4.  An invalid value
      * specified for internalformat generates the error INVALID_ENUM." */
     if ((internal_format >= 1 && internal_format <= 4) ||

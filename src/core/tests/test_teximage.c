@@ -102,9 +102,21 @@ static void test_formats(void)
                                        GL_UNSIGNED_SHORT_5_6_5, &lim, NULL), GL_INVALID_OPERATION);
     check_gl_error(cs_teximage2d_error(PROXY, 0, GL_RGBA, 1024, 1024, 0, GL_RGBA,
                                        GL_UNSIGNED_SHORT_5_6_5, &lim, NULL), GL_INVALID_OPERATION);
-    /* An enum error outranks a value error in the same call. */
+    /* Which error of several a call reports is the implementation's; the host's (Mesa 22.3,
+     * llvmpipe and softpipe alike) order: the level's range, the border and a negative size
+     * first, then the enums, then the other value errors (non-square, internal format). */
     check_gl_error(cs_teximage2d_error(PX, -1, GL_RGBA, 16, 8, 0, 0x1234, GL_UNSIGNED_BYTE, &lim,
+                                       NULL), GL_INVALID_VALUE);
+    check_gl_error(cs_teximage2d_error(PX, 0, GL_RGBA, 16, 16, 2, 0x1234, GL_UNSIGNED_BYTE, &lim,
+                                       NULL), GL_INVALID_VALUE);
+    check_gl_error(cs_teximage2d_error(PX, 0, GL_RGBA, -1, -1, 0, 0x1234, GL_UNSIGNED_BYTE, &lim,
+                                       NULL), GL_INVALID_VALUE);
+    check_gl_error(cs_teximage2d_error(PX, 0, GL_RGBA, 16, 8, 0, 0x1234, GL_UNSIGNED_BYTE, &lim,
                                        NULL), GL_INVALID_ENUM);
+    check_gl_error(cs_teximage2d_error(PX, 0, 7, 16, 16, 0, GL_RGBA, 0x1234, &lim, NULL),
+                   GL_INVALID_ENUM);
+    check_gl_error(cs_copyteximage2d_error(PX, 20, 3, 16, 16, 0, &lim), GL_INVALID_VALUE);
+    check_gl_error(cs_copyteximage2d_error(PX, 0, 0x1234, -1, -1, 0, &lim), GL_INVALID_ENUM);
 }
 
 static void test_targets(void)
