@@ -98,6 +98,8 @@ struct host_state {
     bool lighting, two_side, separate_specular;
     bool cpu_lighting;            /* we light the vertices of CPU runs */
     bool stipple;                 /* POLYGON_STIPPLE */
+    bool offset;                  /* POLYGON_OFFSET_FILL, _LINE or _POINT */
+    bool host_two_side;           /* the host lights both sides (LIGHTING, LIGHT_MODEL_TWO_SIDE) */
     bool cull;
     GLint cull_mode;
     unsigned sphere_units;        /* host units with SPHERE_MAP texgen on S or T */
@@ -189,13 +191,19 @@ static void read_host_state(struct cs_context *c, const struct cs_emu_plan *p,
     }
     hs->cpu_lighting = hs->lighting && !host_lighting;
     hs->stipple = h->glIsEnabled(GL_POLYGON_STIPPLE);
+    hs->offset = h->glIsEnabled(GL_POLYGON_OFFSET_FILL) || h->glIsEnabled(GL_POLYGON_OFFSET_LINE) ||
+                 h->glIsEnabled(GL_POLYGON_OFFSET_POINT);
+    GLint two_side = 0;
+    if (hs->lighting)
+        h->glGetIntegerv(GL_LIGHT_MODEL_TWO_SIDE, &two_side);
+    hs->host_two_side = two_side != 0;
     hs->cull = h->glIsEnabled(GL_CULL_FACE);
     h->glGetIntegerv(GL_CULL_FACE_MODE, &hs->cull_mode);
     find_sphere_units(c, p, hs);
 }
 
 /* ------------------------------------------------------------------------------------------ */
-/* GL_QUADS: the host's split for this draw */
+/* GL_QUADS and GL_QUAD_STRIP: the host's split and order for this draw */
 
 /* Does some vertex of the draw lie outside the view volume (so that the host's draw needs
  * clipping)?  GL 1.3, 2.11: "-wc <= xc <= wc, -wc <= yc <= wc, -wc <= zc <= wc". */
@@ -222,12 +230,13 @@ static bool needs_clipping(const struct cs_emu_plan *p, const struct cs_emu_vert
     return false;
 }
 
-/* Would the host split along 0-2 the quads of a draw of these vertices, given this way? */
-static bool quad_rule(const struct clip_ctx *x, const struct cs_emu_plan *p, unsigned source,
-                      const struct cs_emu_vertex *v, size_t n, const struct host_state *hs)
+/* The host's answer (clip_probe.h) for a draw of these vertices, given this way.  A condition
+ * that sends the draw down another path than plain arrays decides; none: the source's. */
+static bool path_rule(const struct clip_ctx *x, const struct clip_path_rule *r,
+                      const struct cs_emu_plan *p, unsigned source, const struct cs_emu_vertex *v,
+                      size_t n, const struct host_state *hs)
 {
-    const struct clip_quad_rule *r = &x->quads;
-    if (!r->known)
+    if (!x->quads.known)
         return false;
     switch (source) {
     case CS_SOURCE_ELEMENTS: return r->elements;
@@ -235,17 +244,28 @@ static bool quad_rule(const struct clip_ctx *x, const struct cs_emu_plan *p, uns
     default: break;
     }
     /* Measured on llvmpipe: flat shading with lighting and polygon stipple take the draw
-     * module's path; so does a draw with a vertex outside the view volume.  (Not modelled:
-     * llvmpipe merging consecutive glBegin/glEnd blocks into one draw, and flat lit drawing
-     * with neither depth test nor a texture environment reading the colour, which stays on
-     * llvmpipe's path.) */
-    if (x->b.flat && hs->lighting)
+     * module's path; so does a draw with a vertex outside the view volume; on softpipe also
+     * polygon offset and two-sided lighting (quad strips).  (Not modelled: llvmpipe merging
+     * consecutive glBegin/glEnd blocks into one draw, and flat lit drawing with neither depth
+     * test nor a texture environment reading the colour, which stays on llvmpipe's path.) */
+    if (x->b.flat && hs->lighting && r->flat_lit != r->arrays)
         return r->flat_lit;
-    if (hs->stipple)
+    if (hs->stipple && r->stipple != r->arrays)
         return r->stipple;
+    if (hs->offset && r->offset != r->arrays)
+        return r->offset;
+    if (hs->host_two_side && r->two_side != r->arrays)
+        return r->two_side;
     if (r->arrays == r->arrays_clipped)
         return r->arrays;
     return needs_clipping(p, v, n) ? r->arrays_clipped : r->arrays;
+}
+
+/* Would the host split along 0-2 the quads of a draw of these vertices, given this way? */
+static bool quad_rule(const struct clip_ctx *x, const struct cs_emu_plan *p, unsigned source,
+                      const struct cs_emu_vertex *v, size_t n, const struct host_state *hs)
+{
+    return path_rule(x, &x->quads.quads, p, source, v, n, hs);
 }
 
 static bool quads_along_02(struct clip_ctx *x, const struct cs_emu_plan *p,
@@ -258,13 +278,22 @@ static bool quads_along_02(struct clip_ctx *x, const struct cs_emu_plan *p,
     return g->mode == GL_QUADS && quad_rule(x, p, g->source, g->v, g->n & ~(size_t)3, hs);
 }
 
+/* Does the host draw quad i of this quad strip as (i, i+1, i+3) then (i+2, i, i+3)?  The order
+ * shows where the two overlap (regress/clip-quad-strip-triangle-order, seed 5180). */
+static bool strip_013_first(struct clip_ctx *x, const struct cs_emu_plan *p,
+                            const struct cs_emu_prims *g, const struct host_state *hs)
+{
+    return g->mode == GL_QUAD_STRIP &&
+           path_rule(x, &x->quads.strip, p, g->source, g->v, g->n & ~(size_t)1, hs);
+}
+
 /* ------------------------------------------------------------------------------------------ */
 /* Emission */
 
 struct emit {
     struct cs_context *c;
     struct clip_ctx *x;
-    bool quads02;                 /* the host splits the program's quads along 0-2 */
+    bool quads02;                 /* GL_QUADS: the host splits the program's quads along 0-2 */
     const struct cs_emu_plan *p;
     const struct clip_build *b;
     const struct host_state *hs;
@@ -553,6 +582,7 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     vertex_coords(p, x, g, wv);
     struct clip_draw d = { .mode = g->mode, .v = copy ? wv : g->v, .n = g->n, .dir = x->dir,
                            .cls = x->cls, .strict = x->strict, .quad_diag02 = quads02,
+                           .strip_013 = quads02,
                            .units_used = (attrs / CS_ATTR_TEX0) & ((1u << CS_EMU_UNITS) - 1) };
     struct clip_window win;
     window_of(p, &win);
@@ -587,7 +617,8 @@ static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
     /* Without our lighting or texture coordinates, generated vertices need no state of their
      * own: they join the host's runs (fewer host draws). */
     b->cpu_is_host = !hs.cpu_lighting && !hs.sphere_units;
-    bool quads02 = quads_along_02(x, p, g, &hs);
+    /* The host's choice for this draw's quadrilaterals (one flag: a draw has one mode). */
+    bool quads02 = quads_along_02(x, p, g, &hs) || strip_013_first(x, p, g, &hs);
     unsigned attrs = draw_attrs(p, g, b, &hs);
     const struct cs_emu_vertex *last = g->n ? &g->v[g->n - 1] : NULL;
     bool cache = clip_cache_enabled(&x->cache);

@@ -783,9 +783,14 @@ static bool walk_connected(struct walk *w)
                 return false;
         return true;
     case GL_QUAD_STRIP:
-        for (size_t i = 0; i + 3 < n; i += 2)
-            if (!tri(w, i + 2, i, i + 3, 1, 0, 1) || !tri(w, i, i + 1, i + 3, 1, 1, 0))
+        for (size_t i = 0; i + 3 < n; i += 2) {
+            bool ok = d->strip_013 ? tri(w, i, i + 1, i + 3, 1, 1, 0) &&
+                                         tri(w, i + 2, i, i + 3, 1, 0, 1)
+                                   : tri(w, i + 2, i, i + 3, 1, 0, 1) &&
+                                         tri(w, i, i + 1, i + 3, 1, 1, 0);
+            if (!ok)
                 return false;
+        }
         return true;
     case GL_POLYGON:
         for (size_t i = 0; i + 2 < n; i++)

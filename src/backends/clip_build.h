@@ -8,7 +8,8 @@
  * test_clip_render):
  *     quads            (0,1,3) (1,2,3) or, on llvmpipe's own path, (0,1,2) (0,2,3)
  *     polygon          (i+1, i+2, 0)
- *     quad strip       (2,0,3) (0,1,3)         strip    (i, i+1, i+2), odd i (i+1, i, i+2)
+ *     quad strip       (0,1,3) (2,0,3), or through the draw pipeline (2,0,3) (0,1,3)
+ *                                              strip    (i, i+1, i+2), odd i (i+1, i, i+2)
  *     fan              (0, i+1, i+2)           lines, loops and strips into segments
  * and each triangle that needs it is split (clip_split.h); its pieces are fan-triangulated,
  * keep the triangle's winding, carry edge flag 0 on every edge that is not part of the
@@ -82,6 +83,10 @@ struct clip_draw {
     /* GL_QUADS: the host splits this draw's quads along 0-2, (0,1,2) (0,2,3), provoking 3
      * (llvmpipe's own path), instead of the draw module's (0,1,3) (1,2,3). */
     bool quad_diag02;
+    /* GL_QUAD_STRIP: the host draws quad i as (i, i+1, i+3) then (i+2, i, i+3) (its direct
+     * path), instead of the draw pipeline's (i+2, i, i+3) then (i, i+1, i+3).  The order shows
+     * where the two triangles overlap (a concave quad). */
+    bool strip_013;
     /* Optional (NULL: not done): the host's object-to-window transform, to place the points
      * generated on a triangle's own edges where the host's snapping of window coordinates
      * cannot change which pixel centres the edge covers (clip_build.c, place_edge_points). */

@@ -1,13 +1,19 @@
 /* SPDX-License-Identifier: MIT */
-/** \file clip_probe.c — the host's GL_QUADS split, by rendering a quad with one colour per corner into a framebuffer object.
+/** \file clip_probe.c — the host's GL_QUADS split and GL_QUAD_STRIP order, by rendering a textured quad into a framebuffer object.
  *
  * GL leaves a quadrilateral's triangulation to the implementation.  Mesa 22.3's llvmpipe splits
  * the quads of a glBegin/glDrawArrays draw along 0-2 when the draw takes its own path, along 1-3
  * (the draw module's decomposition) when the draw needs clipping, is flat-shaded and lit,
  * stippled, or comes from glDrawElements or a display list; softpipe always along 1-3.  The
  * probe draws one quad per case with a texture coordinate that only v2 has, so the texel
- * sampled near the centre tells the split.  It runs once per renderer (cached), in a fresh
- * context.
+ * sampled near the centre tells the split.
+ *
+ * A quad strip's quads are split along (i, i+3) everywhere, but the two triangles come in one
+ * order on the host's direct path and in the other through the draw module's pipeline stages
+ * (clipping, stipple; softpipe also polygon offset and two-sided lighting).  The order shows
+ * where the triangles overlap: the probe draws a concave quad whose triangles overlap, each
+ * sampling its own texel there (regress/clip-quad-strip-triangle-order).  It all runs once per
+ * renderer (cached), in a fresh context.
  */
 #include "clip_probe.h"
 
@@ -17,21 +23,39 @@
 
 #define SIZE 8
 
+struct shape {
+    GLenum mode;
+    GLsizei count, clipped_count;     /* vertices drawn; with those outside the view volume */
+    GLfloat pos[8][2], tex[8][2];
+    GLint px, py;                     /* the pixel that tells */
+};
+
 /* The quad, and a second one outside the view volume (its presence makes the draw need
  * clipping).  Only v2 has s = 1: at (0.625, 0.125) a split along 0-2 samples s = 0.57 (the
  * white texel), one along 1-3 s = 0.42 (the black one); this holds under flat shading too. */
-static const GLfloat corners[8][2] = {
-    { -0.9f, -0.9f }, { 0.9f, -0.9f }, { 0.9f, 0.9f }, { -0.9f, 0.9f },
-    { 2, 2 }, { 3, 2 }, { 3, 3 }, { 2, 3 },
-};
-static const GLfloat coords[8][2] = {
-    { 0, 0.5f }, { 0, 0.5f }, { 0.999f, 0.5f }, { 0, 0.5f },
-    { 0, 0.5f }, { 0, 0.5f }, { 0, 0.5f }, { 0, 0.5f },
+static const struct shape quads = {
+    GL_QUADS, 4, 8,
+    { { -0.9f, -0.9f }, { 0.9f, -0.9f }, { 0.9f, 0.9f }, { -0.9f, 0.9f },
+      { 2, 2 }, { 3, 2 }, { 3, 3 }, { 2, 3 } },
+    { { 0, 0.5f }, { 0, 0.5f }, { 0.999f, 0.5f }, { 0, 0.5f },
+      { 0, 0.5f }, { 0, 0.5f }, { 0, 0.5f }, { 0, 0.5f } },
+    6, 4,
 };
 
-enum path { P_ARRAYS, P_CLIPPED, P_ELEMENTS, P_LIST, P_FLAT_LIT, P_STIPPLE };
+/* A concave quad v0 v1 v3 v2 (v2 inside triangle v0 v1 v3), split along v0-v3 into A = (v0, v1,
+ * v3) and B = (v2, v0, v3), B inside A; then a quad (v2, v3, v4, v4) reaching outside the view
+ * volume, away from the pixel.  At (0.125, -0.125) A samples s = 0.57 (white), B s = 0.40
+ * (black): white means A was drawn last, the pipeline's order. */
+static const struct shape strip = {
+    GL_QUAD_STRIP, 4, 6,
+    { { -0.9f, -0.9f }, { 0.9f, -0.9f }, { 0.6f, -0.6f }, { 0.9f, 0.9f }, { 3, 0.3f }, { 3, 0.3f } },
+    { { 0.5f, 0.5f }, { 1, 0.5f }, { 0, 0.5f }, { 0.5f, 0.5f }, { 0.5f, 0.5f }, { 0.5f, 0.5f } },
+    4, 3,
+};
 
-/* The material's initial values (GL 1.3, table 6.9), put back after the lit probe. */
+enum path { P_ARRAYS, P_CLIPPED, P_ELEMENTS, P_LIST, P_FLAT_LIT, P_STIPPLE, P_OFFSET, P_TWO_SIDE };
+
+/* The material's initial values (GL 1.3, table 6.9), put back after the lit probes. */
 static void default_material(const struct cs_host *h)
 {
     static const GLfloat ambient[4] = { 0.2f, 0.2f, 0.2f, 1 }, diffuse[4] = { 0.8f, 0.8f, 0.8f, 1 };
@@ -43,36 +67,55 @@ static void default_material(const struct cs_host *h)
     h->glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 0);
 }
 
-static void state(const struct cs_host *h, enum path path, bool on)
+/* Lit colour = emission = the current colour, white, on both sides. */
+static void lit(const struct cs_host *h, bool on)
 {
-    if (path == P_FLAT_LIT && on) {
-        /* Lit colour = emission = the current colour, white. */
-        h->glShadeModel(GL_FLAT);
+    if (on) {
         h->glEnable(GL_LIGHTING);
         h->glColorMaterial(GL_FRONT_AND_BACK, GL_EMISSION);
         h->glEnable(GL_COLOR_MATERIAL);
-    } else if (path == P_FLAT_LIT) {
-        h->glDisable(GL_COLOR_MATERIAL);    /* first: ColorMaterial would copy the colour */
-        h->glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-        h->glDisable(GL_LIGHTING);
-        h->glShadeModel(GL_SMOOTH);
-        default_material(h);
+        return;
     }
-    if (path == P_STIPPLE)
-        (on ? h->glEnable : h->glDisable)(GL_POLYGON_STIPPLE);
+    h->glDisable(GL_COLOR_MATERIAL);        /* first: ColorMaterial would copy the colour */
+    h->glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    h->glDisable(GL_LIGHTING);
+    default_material(h);
 }
 
-static void draw(const struct cs_host *h, enum path path)
+static void state(const struct cs_host *h, enum path path, bool on)
+{
+    switch (path) {
+    case P_FLAT_LIT:
+        h->glShadeModel(on ? GL_FLAT : GL_SMOOTH);
+        lit(h, on);
+        break;
+    case P_TWO_SIDE:
+        h->glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, on);
+        lit(h, on);
+        break;
+    case P_STIPPLE:
+        (on ? h->glEnable : h->glDisable)(GL_POLYGON_STIPPLE);
+        break;
+    case P_OFFSET:
+        h->glPolygonOffset(on, on);
+        (on ? h->glEnable : h->glDisable)(GL_POLYGON_OFFSET_FILL);
+        break;
+    default:
+        break;
+    }
+}
+
+static void draw(const struct cs_host *h, const struct shape *sh, enum path path)
 {
     static const GLushort idx[4] = { 0, 1, 2, 3 };
     state(h, path, true);
     if (path == P_LIST) {
         GLuint list = h->glGenLists(1);
         h->glNewList(list, GL_COMPILE);
-        h->glBegin(GL_QUADS);
-        for (int i = 0; i < 4; i++) {
-            h->glTexCoord2fv(coords[i]);
-            h->glVertex2fv(corners[i]);
+        h->glBegin(sh->mode);
+        for (int i = 0; i < sh->count; i++) {
+            h->glTexCoord2fv(sh->tex[i]);
+            h->glVertex2fv(sh->pos[i]);
         }
         h->glEnd();
         h->glEndList();
@@ -81,12 +124,12 @@ static void draw(const struct cs_host *h, enum path path)
     } else {
         h->glEnableClientState(GL_VERTEX_ARRAY);
         h->glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-        h->glVertexPointer(2, GL_FLOAT, 0, corners);
-        h->glTexCoordPointer(2, GL_FLOAT, 0, coords);
+        h->glVertexPointer(2, GL_FLOAT, 0, sh->pos);
+        h->glTexCoordPointer(2, GL_FLOAT, 0, sh->tex);
         if (path == P_ELEMENTS)
-            h->glDrawElements(GL_QUADS, 4, GL_UNSIGNED_SHORT, idx);
+            h->glDrawElements(sh->mode, sh->count, GL_UNSIGNED_SHORT, idx);
         else
-            h->glDrawArrays(GL_QUADS, 0, path == P_CLIPPED ? 8 : 4);
+            h->glDrawArrays(sh->mode, 0, path == P_CLIPPED ? sh->clipped_count : sh->count);
         h->glDisableClientState(GL_VERTEX_ARRAY);
         h->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     }
@@ -95,13 +138,27 @@ static void draw(const struct cs_host *h, enum path path)
     h->glTexCoord4fv(zero);
 }
 
-static bool split_02(const struct cs_host *h, enum path path)
+/* Does the pixel that tells show the white texel? */
+static bool white(const struct cs_host *h, const struct shape *sh, enum path path)
 {
     GLubyte px[4] = { 0, 0, 0, 0 };
     h->glClear(GL_COLOR_BUFFER_BIT);
-    draw(h, path);
-    h->glReadPixels(6, 4, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    draw(h, sh, path);
+    h->glReadPixels(sh->px, sh->py, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
     return px[0] > 128;
+}
+
+static void probe_paths(const struct cs_host *h, const struct shape *sh, bool when_white,
+                        struct clip_path_rule *r)
+{
+    r->arrays = white(h, sh, P_ARRAYS) == when_white;
+    r->arrays_clipped = white(h, sh, P_CLIPPED) == when_white;
+    r->elements = white(h, sh, P_ELEMENTS) == when_white;
+    r->list = white(h, sh, P_LIST) == when_white;
+    r->flat_lit = white(h, sh, P_FLAT_LIT) == when_white;
+    r->stipple = white(h, sh, P_STIPPLE) == when_white;
+    r->offset = white(h, sh, P_OFFSET) == when_white;
+    r->two_side = white(h, sh, P_TWO_SIDE) == when_white;
 }
 
 /* A 2x1 texture, black then white, sampled NEAREST and modulating white. */
@@ -139,12 +196,8 @@ static void run(struct cs_context *c, struct clip_quad_rule *r)
         GLuint tex = make_texture(h);
         h->glViewport(0, 0, SIZE, SIZE);
         h->glClearColor(0, 0, 0, 0);
-        r->arrays = split_02(h, P_ARRAYS);
-        r->arrays_clipped = split_02(h, P_CLIPPED);
-        r->elements = split_02(h, P_ELEMENTS);
-        r->list = split_02(h, P_LIST);
-        r->flat_lit = split_02(h, P_FLAT_LIT);
-        r->stipple = split_02(h, P_STIPPLE);
+        probe_paths(h, &quads, true, &r->quads);      /* white: split along 0-2 */
+        probe_paths(h, &strip, false, &r->strip);     /* black: (i, i+1, i+3) drawn first */
         r->known = true;
         h->glDisable(GL_TEXTURE_2D);
         h->glBindTexture(GL_TEXTURE_2D, 0);
@@ -185,7 +238,11 @@ void clip_probe_quads(struct cs_context *c, struct clip_quad_rule *r)
         cache[ncache++].rule = *r;
     }
     pthread_mutex_unlock(&cache_lock);
-    cs_log(2, "clip: host splits GL_QUADS along 0-2 for arrays %d, arrays needing clipping %d, "
-              "elements %d, lists %d, flat and lit %d, stippled %d", r->arrays, r->arrays_clipped,
-           r->elements, r->list, r->flat_lit, r->stipple);
+    const struct clip_path_rule *q = &r->quads, *t = &r->strip;
+    cs_log(2, "clip: host splits GL_QUADS along 0-2 / draws a quad strip's (i,i+1,i+3) first for "
+              "arrays %d/%d, arrays needing clipping %d/%d, elements %d/%d, lists %d/%d, flat and "
+              "lit %d/%d, stippled %d/%d, offset %d/%d, two-sided %d/%d", q->arrays, t->arrays,
+           q->arrays_clipped, t->arrays_clipped, q->elements, t->elements, q->list, t->list,
+           q->flat_lit, t->flat_lit, q->stipple, t->stipple, q->offset, t->offset, q->two_side,
+           t->two_side);
 }
