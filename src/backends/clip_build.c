@@ -325,20 +325,70 @@ static bool uniform_tri(const struct clip_build *b, const struct clip_draw *d, c
  * only (its endpoints in canonical order and its points), so a neighbour sharing the edge
  * moves its points identically; the face boundary moves by a few 1/256 of a pixel. */
 
-/* Window position of an object-space point, rounded to the host's grid; false when the host
- * would clip the edge (then the points it makes are its own). */
-static bool to_window(const struct clip_window *w, const float obj[4], double out[2])
+/* Clip coordinates of an object-space point (GL 1.3 2.10: clip = P M obj). */
+static void to_clip(const struct clip_window *w, const float obj[4], double c[4])
 {
-    double c[4];
     for (int r = 0; r < 4; r++)
         c[r] = w->mvp[r] * obj[0] + w->mvp[4 + r] * obj[1] + w->mvp[8 + r] * obj[2] +
                w->mvp[12 + r] * obj[3];
-    if (!(c[3] > 0) || fabs(c[0]) > c[3] || fabs(c[1]) > c[3] || fabs(c[2]) > c[3])
-        return false;
+}
+
+/* Window position of clip coordinates, rounded to the host's grid. */
+static void clip_to_window(const struct clip_window *w, const double c[4], double out[2])
+{
     double x = (c[0] / c[3] + 1) * 0.5 * w->viewport[2] + w->viewport[0];
     double y = (c[1] / c[3] + 1) * 0.5 * w->viewport[3] + w->viewport[1];
     out[0] = nearbyint(x * w->snap) / w->snap;
     out[1] = nearbyint(y * w->snap) / w->snap;
+}
+
+/* Window position of an object-space point, rounded to the host's grid; false when the point
+ * is outside the view volume (the host clips there, see visible_part). */
+static bool to_window(const struct clip_window *w, const float obj[4], double out[2])
+{
+    double c[4];
+    to_clip(w, obj, c);
+    if (!(c[3] > 0) || fabs(c[0]) > c[3] || fabs(c[1]) > c[3] || fabs(c[2]) > c[3])
+        return false;
+    clip_to_window(w, c, out);
+    return true;
+}
+
+/* The part u in [lo, hi] of the edge pa + u (pb - pa) inside the view volume (GL 1.3 2.11:
+ * "-wc <= xc <= wc, -wc <= yc <= wc, -wc <= zc <= wc"), and the window positions of its ends,
+ * where the host's clipper cuts the edge (llvmpipe and softpipe clip every plane, no guard
+ * band): the triangle's edge the host rasterizes runs between those points.  The host
+ * computes them in float from the triangle's vertices, a piece's from the piece's: the same
+ * point up to float rounding, so the same on the 1/256 grid but at a rounding boundary.
+ * False when no part is inside. */
+static bool visible_part(const struct clip_window *w, const float *pa, const float *pb,
+                         double *lo, double *hi, double A[2], double B[2])
+{
+    double ca[4], cb[4];
+    to_clip(w, pa, ca);
+    to_clip(w, pb, cb);
+    *lo = 0;
+    *hi = 1;
+    for (int plane = 0; plane < 6; plane++) {
+        int axis = plane / 2;
+        double sign = plane & 1 ? -1 : 1;
+        double da = ca[3] + sign * ca[axis], db = cb[3] + sign * cb[axis];
+        if (da < 0 && db < 0)
+            return false;
+        if (da < 0)
+            *lo = fmax(*lo, da / (da - db));
+        else if (db < 0)
+            *hi = fmin(*hi, da / (da - db));
+    }
+    if (!(*lo < *hi))
+        return false;
+    double c[4];
+    for (int r = 0; r < 4; r++)
+        c[r] = ca[r] + *lo * (cb[r] - ca[r]);
+    clip_to_window(w, c, A);
+    for (int r = 0; r < 4; r++)
+        c[r] = ca[r] + *hi * (cb[r] - ca[r]);
+    clip_to_window(w, c, B);
     return true;
 }
 
@@ -391,18 +441,24 @@ static bool edge_window(const struct clip_window *w, const float *pa, const floa
     return to_window(w, p, out);
 }
 
+/* Points pt[0..n-1] (by u) on the edge pa-pb, moved along it where no sliver holds a pixel
+ * centre.  Only the part of the edge inside the view volume is drawn (visible_part): a point
+ * outside it is the host's to clip, and the slivers run from where the host cuts the edge
+ * (regress/clip-edge-point-zclipped, seed 5070: a vertex beyond the far plane). */
 static void place_on_edge(const struct clip_window *w, const float *pa, const float *pb,
                           struct clip_recipe **pt, size_t n)
 {
-    double A[2], B[2];
-    if (!edge_window(w, pa, pb, 0, A) || !edge_window(w, pa, pb, 1, B))
+    double A[2], B[2], lo, hi;
+    if (!visible_part(w, pa, pb, &lo, &hi, A, B))
         return;
     double len = hypot(B[0] - A[0], B[1] - A[1]);
     if (len * w->snap < 2)
         return;
-    double step = 1 / (len * w->snap), prev_u = 0, prev[2] = { A[0], A[1] };
+    double step = (hi - lo) / (len * w->snap), prev_u = lo, prev[2] = { A[0], A[1] };
     for (size_t k = 0; k < n; k++) {
-        double u0 = pt[k]->u, next_u = k + 1 < n ? pt[k + 1]->u : 1, best = u0, P[2];
+        double u0 = pt[k]->u, next_u = k + 1 < n ? fmin(pt[k + 1]->u, hi) : hi, best = u0, P[2];
+        if (!(u0 > lo && u0 < hi))
+            continue;                 /* clipped away: the host makes its own point */
         for (int j = 0; j <= 24; j++) {
             double u = u0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * step;
             if (!(u > prev_u && u < next_u) || !edge_window(w, pa, pb, u, P))
