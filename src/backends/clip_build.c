@@ -614,6 +614,41 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
     return true;
 }
 
+/* The split points u[0..m-1] (increasing) of the segment pa-pb, moved where the host's line
+ * rasterization gives each pixel the piece that holds its centre.  GL 1.3, 3.4.1: a segment
+ * produces the fragment of pixel X when it exits X's diamond |x - xc| + |y - yc| < 1/2, so a
+ * split point between X's centre and X's exit (along the segment) gave X to the second piece,
+ * drawn with the face beyond the boundary, though X's centre is before it (regress/
+ * clip-line-split-diamond, seed 5960).  Such a point moves past the exit, by 2-3/256 of a pixel
+ * (the host's grid): only X's fragment changes piece.  A point in no diamond, or before its
+ * pixel's centre, is where it should be.  Segments the host clips are left alone. */
+static void place_on_segment(const struct clip_window *w, const float *pa, const float *pb,
+                             double *u, size_t m)
+{
+    double A[2], B[2];
+    if (!to_window(w, pa, A) || !to_window(w, pb, B))
+        return;
+    int major = fabs(B[0] - A[0]) >= fabs(B[1] - A[1]) ? 0 : 1;
+    double len = B[major] - A[major], dir = len > 0 ? 1 : -1;
+    if (fabs(len) < 1)
+        return;
+    double step = 1 / (fabs(len) * w->snap);
+    for (size_t k = 0; k < m; k++) {
+        double P[2], limit = k + 1 < m ? u[k + 1] : 1;
+        if (!edge_window(w, pa, pb, u[k], P))
+            continue;
+        double c[2] = { floor(P[0]) + 0.5, floor(P[1]) + 0.5 };
+        if (fabs(P[0] - c[0]) + fabs(P[1] - c[1]) >= 0.5 || (P[major] - c[major]) * dir < 0)
+            continue;
+        double v = u[k];
+        int out = 0;
+        while (out < 3 && (v += step) < limit && edge_window(w, pa, pb, v, P))
+            out = fabs(P[0] - c[0]) + fabs(P[1] - c[1]) >= 0.5 ? out + 1 : 0;
+        if (out == 3)
+            u[k] = v;
+    }
+}
+
 static bool emit_segment(struct clip_build *b, const struct clip_draw *d, size_t i0, size_t i1)
 {
     size_t seg[2] = { i0, i1 };
@@ -633,6 +668,8 @@ static bool emit_segment(struct clip_build *b, const struct clip_draw *d, size_t
     size_t m = clip_split_segment(b->nunits, vdir(b, d, i0), vdir(b, d, i1), u + 1, face);
     u[0] = 0;
     u[m + 1] = 1;
+    if (d->window)
+        place_on_segment(d->window, d->v[i0].pos, d->v[i1].pos, u + 1, m);
     /* A segment is the triangle (i0, i1, i1) for the recipes: provoking vertex i1. */
     size_t tri[3] = { i0, i1, i1 };
     for (size_t k = 0; k <= m; k++) {
