@@ -345,6 +345,7 @@ class Judge:
 
     def __init__(self, runner, backend):
         self.r, self.backend = runner, backend
+        self.pool = ThreadPoolExecutor(max_workers=2)
 
     def aux(self, side, sources, extra):
         if not sources:
@@ -356,6 +357,12 @@ class Judge:
         got = self.r.replay(side, texts, extra)[0]
         return [got.get(i, Seq(i)) for i in range(len(sources))]
 
+    def both(self, a, b):
+        """Two re-runs side by side (the machine has two cores); a, b = (side, sources, extra)."""
+        fa = self.pool.submit(self.aux, *a)
+        got_b = self.aux(*b)
+        return fa.result(), got_b
+
     def judge_many(self, raws, others, sources):
         """[(class, where, description)] for each pair."""
         n = len(raws)
@@ -363,8 +370,8 @@ class Judge:
         img = [i for i in range(n) if first[i][0] == 'image']
         masks = {}
         if img:
-            mr = self.aux('raw', [sources[i] for i in img], ['--mask'])
-            mo = self.aux(self.backend, [sources[i] for i in img], ['--mask'])
+            src = [sources[i] for i in img]
+            mr, mo = self.both(('raw', src, ['--mask']), (self.backend, src, ['--mask']))
             for j, i in enumerate(img):
                 masks[i] = (mr[j].image, mo[j].image)
                 if masks[i][0] is None or masks[i][1] is None:
@@ -381,9 +388,10 @@ class Judge:
                 out[i] = (where, where, desc)
             else:
                 need.append(i)
-        natives = self.aux('native', [sources[i] for i in need], ['--notes'])
         nimg = [i for i in need if first[i][0] == 'image']
-        nmask = dict(zip(nimg, self.aux('native', [sources[i] for i in nimg], ['--mask'])))
+        natives, nmasks = self.both(('native', [sources[i] for i in need], ['--notes']),
+                                    ('native', [sources[i] for i in nimg], ['--mask']))
+        nmask = dict(zip(nimg, nmasks))
         for j, i in enumerate(need):
             where, desc = first[i]
             m = masks[i] + (nmask[i].image,) if i in nmask else None
@@ -514,6 +522,15 @@ def judge_batch(judge, raw, oth, seeds, b, oerr):
     return out
 
 
+def batch_next(raw, oth, first, n):
+    """The seed the next batch starts at: after this batch, or after the sequence at which
+    either side's process stopped (judge_batch counts it lost)."""
+    for s in range(first, first + n):
+        if raw.get(s) is None or oth.get(s) is None:
+            return s + 1
+    return first + n
+
+
 def cmd_run(a):
     runner = Runner(a)
     b = side_b(a)
@@ -533,9 +550,9 @@ def cmd_run(a):
     while pending:
         first, n, fr, fo = pending
         (raw, _, _), (oth, _, oerr) = fr.result(), fo.result()
-        got = judge_batch(judge, raw, oth, list(range(first, first + n)), b, oerr)
-        nxt = got[-1][0] + 1 if got else first + n
+        nxt = batch_next(raw, oth, first, n)
         pending = launch(nxt) if nxt < end else None        # the next batch runs while we judge
+        got = judge_batch(judge, raw, oth, list(range(first, first + n)), b, oerr)
         for r in got:
             counts[r[1]] = counts.get(r[1], 0) + 1
             if r[1] != 'ok':

@@ -67,7 +67,8 @@ unsigned char dt_mask_value(unsigned target);
 
 /* ---- transcript helpers ---- */
 void dt_print_image(FILE *out, const unsigned char *rgba, int w, int h);
-int dt_write_png(const char *path, const unsigned char *rgba, int w, int h);   /* dt_image.cpp */
+int dt_png_load(void);                                  /* dt_png.c: 0 (and a message) if not */
+int dt_write_png(const char *path, const unsigned char *rgba, int w, int h);
 uint64_t dt_hash(const void *p, size_t n);
 
 #endif

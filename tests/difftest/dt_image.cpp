@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 /** \file dt_image.cpp — the difftest's PNG output (divergent frames, seam masks), through
- * OpenImageIO; rows arrive bottom first, as glReadPixels returns them. */
+ * OpenImageIO; rows arrive bottom first, as glReadPixels returns them.  Built as a module that
+ * cubeshim-difftest loads only for --png (dt_png.c). */
 #include <OpenImageIO/imageio.h>
 
 #include <memory>
 
-extern "C" int dt_write_png(const char *path, const unsigned char *rgba, int w, int h);
+extern "C" int dt_png_module_write(const char *path, const unsigned char *rgba, int w, int h);
 
-extern "C" int dt_write_png(const char *path, const unsigned char *rgba, int w, int h)
+extern "C" int dt_png_module_write(const char *path, const unsigned char *rgba, int w, int h)
 {
     auto out = OIIO::ImageOutput::create(path);
     if (!out)

@@ -3,6 +3,7 @@
  * current GL and print a transcript (issue 4, part 7).
  *
  *   cubeshim-difftest [--seed S] [--count N] [--mask] [--notes] [--png DIR] [--no-image]
+ *                     [--no-fork] [--no-warm] [--seq-timeout SECONDS] [--exact-filtering]
  *   cubeshim-difftest --seeds A,B,C ...            the sequences of these seeds
  *   cubeshim-difftest --gen [--seed S]             print sequence S's op lines, run nothing
  *   cubeshim-difftest --replay FILE|- [--mask] ...  run the op lines of FILE (sequences
@@ -37,7 +38,7 @@
 struct options {
     uint64_t seed;
     long count;
-    int gen, image, fork, seq_timeout;
+    int gen, image, fork, warm, seq_timeout;
     const char *replay, *png, *seeds;
     struct dt_exec_opts x;
 };
@@ -180,6 +181,28 @@ static int run_sequence(const struct options *o, uint64_t seed, char *text)
     return 1;
 }
 
+/* One context made current (and destroyed) in the parent before the first sequence forks: the
+ * driver's screen, and the layer's once-per-process work (resolving the host's commands, clip's
+ * probe of how the host splits quads, cached per renderer) are then done once and inherited,
+ * instead of once per sequence (for clip, 20 ms of an empty sequence's 27).  Every sequence
+ * still makes its own fresh context; nothing of this one's GL state exists in the child.
+ * Threads do not survive fork: llvmpipe's rasterizer threads, made with the screen, would be
+ * missing in every child, so this is done only when llvmpipe makes none (LP_NUM_THREADS=0,
+ * which the program sets when it is unset: a 32x32 frame gains nothing from them).  Mesa's
+ * shader cache still fills from the children (measured: a warm run from an empty cache leaves
+ * the next run as fast as a cold run does). */
+static void warm_up(void)
+{
+    setenv("LP_NUM_THREADS", "0", 0);
+    if (strcmp(getenv("LP_NUM_THREADS"), "0") != 0)
+        return;
+    OSMesaContext c = make_context();
+    if (c) {
+        OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
+        OSMesaDestroyContext(c);
+    }
+}
+
 /* Each sequence in its own child process (unless --no-fork): no state of one sequence can reach
  * the next through the process (Mesa's softpipe does carry some: README, "Mesa findings"), and a
  * crash costs one sequence, reported as `X <seed> <status>`. */
@@ -278,7 +301,7 @@ static int usage(void)
 {
     fprintf(stderr, "usage: cubeshim-difftest [--seed S] [--count N] [--seeds A,B,...] [--gen] [--replay FILE|-]\n"
                     "                         [--mask] [--notes] [--png DIR] [--no-image] [--no-fork]\n"
-                    "                         [--seq-timeout SECONDS] [--exact-filtering]\n");
+                    "                         [--no-warm] [--seq-timeout SECONDS] [--exact-filtering]\n");
     return 2;
 }
 
@@ -309,6 +332,7 @@ static int parse_args(int argc, char **argv, struct options *o)
         else if (!strcmp(a, "--notes")) o->x.notes = 1;
         else if (!strcmp(a, "--no-image")) o->image = 0;
         else if (!strcmp(a, "--no-fork")) o->fork = 0;
+        else if (!strcmp(a, "--no-warm")) o->warm = 0;
         else return 0;
     }
     return 1;
@@ -316,7 +340,8 @@ static int parse_args(int argc, char **argv, struct options *o)
 
 int main(int argc, char **argv)
 {
-    struct options o = { .seed = 1, .count = 1, .image = 1, .fork = 1, .seq_timeout = 120 };
+    struct options o = { .seed = 1, .count = 1, .image = 1, .fork = 1, .warm = 1,
+                         .seq_timeout = 120 };
     if (!parse_args(argc, argv, &o))
         return usage();
     static char outbuf[1 << 16];
@@ -328,6 +353,10 @@ int main(int argc, char **argv)
         dt_buf_free(&b);
         return 0;
     }
+    if (o.png && !dt_png_load())
+        return 2;
+    if (o.warm)
+        warm_up();
     if (o.replay) {
         char *text = read_file(o.replay);
         if (!text) {

@@ -3,9 +3,14 @@
 # build/tests/difftest/cubeshim-difftest runs random valid-and-invalid GL call sequences and
 # prints transcripts; difftest.py compares the raw host's with cubeshim's.
 
+# --png writes frames through OpenImageIO, loaded only then (dt_png.c): linking it into the
+# program would put its ~250 libraries into every sequence's process and symbol lookups.
+dt_png = shared_module('dtpng', 'dt_image.cpp', dependencies : [oiio_dep],
+  cpp_args : ['-fvisibility=default'])
 dt_exe = executable('cubeshim-difftest',
-  'dt_main.c', 'dt_gen.c', 'dt_exec.c', 'dt_draw.c', 'dt_judge.c', 'dt_enums.c', 'dt_image.cpp',
-  dependencies : [osmesa_dep, oiio_dep, dependency('zlib'), m_dep])
+  'dt_main.c', 'dt_gen.c', 'dt_exec.c', 'dt_draw.c', 'dt_judge.c', 'dt_enums.c', 'dt_png.c',
+  c_args : ['-DDT_PNG_MODULE="' + dt_png.full_path() + '"'],
+  dependencies : [osmesa_dep, dependency('zlib'), m_dep, dl_dep])
 
 # The negative controls' wrong GL: one behaviour changed, as an emulation bug would (fault.c).
 dt_fault = shared_module('dtfault', 'fault.c', dependencies : [dl_dep],
@@ -22,10 +27,10 @@ dt_env = ['LP_NUM_THREADS=0']
 # documented host deviation.
 test('difftest-clip', dt_py, args : [dt_script, 'run'] + dt_common + ['--backend', 'clip', '--exact-filtering', '--known', files('known-clip.txt'), '--seed', '1',
      '--count', '300', '--batch', '150'],
-  depends : [cubeshim_lib, dt_exe, dt_fault], env : dt_env, timeout : 300, suite : 'difftest')
+  depends : [cubeshim_lib, dt_exe, dt_fault, dt_png], env : dt_env, timeout : 300, suite : 'difftest')
 test('difftest-native', dt_py, args : [dt_script, 'run'] + dt_common + ['--backend', 'native',
      '--seed', '500001', '--count', '120', '--batch', '60'],
-  depends : [cubeshim_lib, dt_exe, dt_fault], env : dt_env, timeout : 300, suite : 'difftest')
+  depends : [cubeshim_lib, dt_exe, dt_fault, dt_png], env : dt_env, timeout : 300, suite : 'difftest')
 
 # Negative controls: a wrong GL (fault.c) must be found, classified as the backend's fault and,
 # for one of them, shrunk to the call that shows it.
@@ -38,7 +43,7 @@ foreach c : dt_controls
   test('difftest-control-' + c[0], dt_py,
     args : [dt_script, 'run'] + dt_common + ['--fault', c[0], '--preload', dt_fault.full_path(), '--seed', '1',
             '--count', '400', '--batch', '20', '--stop-after', '1', '--expect-failures'] + c[1],
-    depends : [cubeshim_lib, dt_exe, dt_fault], env : dt_env, timeout : 300, suite : 'difftest')
+    depends : [cubeshim_lib, dt_exe, dt_fault, dt_png], env : dt_env, timeout : 300, suite : 'difftest')
 endforeach
 
 # Every divergence found becomes a named regression (regress/NAME.seq), replayed here.
@@ -48,5 +53,5 @@ dt_regress = run_command(py, '-c',
 if dt_regress.length() > 0 and dt_regress[0] != ''
   test('difftest-regressions', dt_py,
     args : [dt_script, 'replay'] + dt_common + ['--preload', dt_fault.full_path()] + dt_regress,
-    depends : [cubeshim_lib, dt_exe, dt_fault], env : dt_env, timeout : 300, suite : 'difftest')
+    depends : [cubeshim_lib, dt_exe, dt_fault, dt_png], env : dt_env, timeout : 300, suite : 'difftest')
 endif
