@@ -24,7 +24,9 @@ image are compared.  The rules (README.md says why):
   sequence contains a documented Mesa deviation (conformance/expectations.txt) before the item —
   D1 a draw with an incomplete cube map enabled beside another target (native run's notes),
   D2 a bordered TexImage/CopyTexImage that succeeded, D3 a cube proxy TexImage2D compiled into
-  a display list, D4 an empty face's TEXTURE_INTERNAL_FORMAT (raw says GL_RGBA, the spec 1) —
+  a display list, D4 an empty face's TEXTURE_INTERNAL_FORMAT (raw says GL_RGBA, the spec 1),
+  D5 Mesa's spurious INVALID_OPERATION in a COMPILE_AND_EXECUTE list, D6 the value Mesa's
+  GetTexLevelParameterfv writes when it fails (both found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
@@ -300,6 +302,22 @@ def d4(raw_item, other_item):
         r2.endswith('v=1')
 
 
+def d6(raw_item, other_item):
+    """D6 (README, found by this tester): Mesa 22.3's glGetTexLevelParameterfv computes the
+    integer answer and converts it to the caller's float even when the query failed (an invalid
+    level or pname), writing an uninitialised value.  OpenGL 1.3, 2.5: "the command generating
+    the error is ignored so that it has no effect on GL state or framebuffer contents" -- nor on
+    the caller's memory.  The raw host reports the error and a value; the other side the same
+    error and nothing written."""
+    op, r1 = raw_item
+    _, r2 = other_item
+    if op.split()[0] != 'GetTexLevelParameterfv':
+        return False
+    e1, _, v1 = r1.partition(' v=')
+    e2, _, v2 = r2.partition(' v=')
+    return e1 == e2 and e1 != 'e=0' and v1 != '' and v2 == ''
+
+
 def classify(where, raw, other, native, masks=None, b_is_native=False):
     """'ok', 'host-deviation:Dn', 'backend', 'layer', 'three-way', 'native' or 'crash'.
     masks = (raw, other, native) mask images, for an image item.  When B is the native backend
@@ -320,6 +338,8 @@ def classify(where, raw, other, native, masks=None, b_is_native=False):
         n_eq_o, n_eq_r = n_item == o_item, n_item == r_item
     if where != 'image' and d4(r_item, o_item) and (n_eq_o or b_is_native):
         return 'host-deviation:D4'
+    if where != 'image' and d6(r_item, o_item) and (n_eq_o or b_is_native):
+        return 'host-deviation:D6'
     found = triggers(native)
     at = len(raw.ops) if where == 'image' else where
     if found.get('D5', at + 1) <= at:

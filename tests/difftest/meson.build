@@ -32,6 +32,9 @@ test('difftest-native', dt_py, args : [dt_script, 'run'] + dt_common + ['--backe
      '--seed', '500001', '--count', '120', '--batch', '60'],
   depends : [cubeshim_lib, dt_exe, dt_fault, dt_png], env : dt_env, timeout : 300, suite : 'difftest')
 
+# The harness's rules on hand-made transcripts (each must fire where the README says, only there).
+test('difftest-rules', dt_py, args : [files('test_rules.py')], timeout : 60, suite : 'difftest')
+
 # Negative controls: a wrong GL (fault.c) must be found, classified as the backend's fault and,
 # for one of them, shrunk to the call that shows it.
 dt_controls = [
