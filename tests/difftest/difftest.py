@@ -255,6 +255,12 @@ def draw_format(w):
     return None
 
 
+def restores_current(w):
+    """An array draw that ends by setting the current values its arrays left indeterminate
+    (GL 1.3 2.8; dt_draw.c restore_current): all but ArrayElement."""
+    return w[0] == 'Arrays' and len(w) > 1 and w[1] != 'ArrayElement'
+
+
 def triggers(native):
     """Op index of the first occurrence of each documented Mesa deviation in the native run."""
     t = {}
@@ -270,11 +276,13 @@ def triggers(native):
             t.setdefault('D3', k)
         if compiling and mode == 'GL_COMPILE_AND_EXECUTE':
             # D5 (README): a draw that brings a vertex attribute (or a larger size) the previous
-            # draw of the list did not have makes the list's next command report INVALID_OPERATION
+            # draw of the list did not have makes the list's next command report
+            # INVALID_OPERATION; an array draw's next commands are its own (dt_draw.c sets the
+            # current values it left indeterminate back), so the error lands on the draw's op
             fmt = draw_format(w)
             if fmt is not None:
                 if last_fmt is not None and any(n > last_fmt.get(a, 0) for a, n in fmt.items()):
-                    t.setdefault('D5', k + 1)
+                    t.setdefault('D5', k if restores_current(w) else k + 1)
                 last_fmt = fmt
         if w[0] == 'NewList' and ok:
             compiling, mode, last_fmt = True, w[2] if len(w) > 2 else '', None

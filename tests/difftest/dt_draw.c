@@ -200,6 +200,60 @@ static void disable_arrays(GLint client_unit)
     glClientActiveTexture((GLenum)client_unit);
 }
 
+/* OpenGL 1.3, 2.8: the effect of DrawArrays is that of "Begin(mode); for (i=0; i < count ; i++)
+ * ArrayElement(first+ i); End(); with one exception: the current normal coordinates, color,
+ * color index, edge flag, and texture coordinates are each indeterminate after the execution
+ * of DrawArrays, if the corresponding array is enabled.  Current values corresponding to
+ * disabled arrays are not modified by the execution of DrawArrays."  DrawElements has the same
+ * exception, DrawRangeElements "is a restricted form of DrawElements", MultiDrawArrays behaves
+ * as DrawArrays per list; ArrayElement is the element's Normal, Color and TexCoord commands, so
+ * what it sets is determinate.
+ *
+ * Mesa leaves the current colour at the array's last element when it compiles a DrawElements
+ * with COMPILE_AND_EXECUTE (and keeps the previous one otherwise); cubeshim may do either.  A
+ * later draw taking its colour, normal or texture coordinates from the current value would
+ * compare two answers the spec both allows (difftest-clip's seed 205).  So an Arrays op ends
+ * the way a careful program does: each value its draw left indeterminate is set back to what
+ * it was before the draw.  While a list is being compiled, only the active unit's texture
+ * coordinates can be read (reading another's would compile an ActiveTexture into the list), so
+ * the other unit's are set to the starting direction (dt_exec_reset) instead.  Either way
+ * every later op sees a value the sequence defines, and the op stays self-contained (a shrunk
+ * sequence keeps the rule). */
+struct current { GLfloat c[4], n[3], t[2][4]; };
+
+static void save_current(struct current *s)
+{
+    static const GLfloat dir[4] = { 0.31f, -0.47f, 0.83f, 1.0f };
+    GLint list = 0, active = GL_TEXTURE0;
+    glGetIntegerv(GL_LIST_INDEX, &list);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    glGetFloatv(GL_CURRENT_COLOR, s->c);
+    glGetFloatv(GL_CURRENT_NORMAL, s->n);
+    for (GLenum u = 0; u < 2; u++) {
+        memcpy(s->t[u], dir, sizeof dir);
+        if ((GLenum)active == GL_TEXTURE0 + u) {
+            glGetFloatv(GL_CURRENT_TEXTURE_COORDS, s->t[u]);
+        } else if (!list) {
+            glActiveTexture(GL_TEXTURE0 + u);
+            glGetFloatv(GL_CURRENT_TEXTURE_COORDS, s->t[u]);
+            glActiveTexture((GLenum)active);
+        }
+    }
+}
+
+/* The current values the arrays in ATTRS (C, N, T = unit 0, 1 = unit 1) left indeterminate. */
+static void restore_current(const struct current *s, const char *attrs)
+{
+    if (strchr(attrs, 'C'))
+        glColor4fv(s->c);
+    if (strchr(attrs, 'N'))
+        glNormal3fv(s->n);
+    if (strchr(attrs, 'T'))
+        glMultiTexCoord4fv(GL_TEXTURE0, s->t[0]);
+    if (strchr(attrs, '1'))
+        glMultiTexCoord4fv(GL_TEXTURE1, s->t[1]);
+}
+
 void dt_x_arrays(const struct dt_op *op, struct xstate *x)
 {
     static struct arrays a;
@@ -209,12 +263,15 @@ void dt_x_arrays(const struct dt_op *op, struct xstate *x)
     GLint client_unit = GL_TEXTURE0;
     glGetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &client_unit);
     fill_arrays(&a, U(op, 4), x->o->mask);
+    struct current before;
+    save_current(&before);
     if (!strcmp(kind, "Interleaved")) {
         glClientActiveTexture(GL_TEXTURE0);
         glInterleavedArrays(GL_T4F_C4F_N3F_V4F, 0, a.inter);
         if (x->o->mask)
             glDisableClientState(GL_COLOR_ARRAY);
         glDrawArrays(mode, 0, count);
+        restore_current(&before, x->o->mask ? "NT" : "CNT");
     } else {
         enable_arrays(&a, attrs);
         if (!strcmp(kind, "DrawArrays")) {
@@ -233,6 +290,8 @@ void dt_x_arrays(const struct dt_op *op, struct xstate *x)
             GLsizei counts[2] = { count / 2, count - count / 2 };
             glMultiDrawArrays(mode, first, counts, 2);
         }
+        if (strcmp(kind, "ArrayElement") != 0)
+            restore_current(&before, attrs);
     }
     disable_arrays(client_unit);
 }
