@@ -162,6 +162,16 @@ static int run_sequence(const struct options *o, uint64_t seed, char *text)
             continue;
         run_line(o, k++, line, &compiling);
     }
+    /* A list the sequence left open is ended before the frame is read.  GL 1.3 5.4: "If mode
+     * is COMPILE_AND_EXECUTE then commands are executed as they are compiled into the display
+     * list", so ending it changes no pixel; but Mesa 22.3 draws the primitives such a list
+     * compiled since its last state change only when the list (or the state) changes, and
+     * glFinish/glReadPixels do not make it (README, "Mesa findings"). */
+    if (compiling) {
+        glEndList();
+        while (glGetError() != GL_NO_ERROR) {
+        }
+    }
     glFinish();
     static unsigned char px[DT_WIDTH * DT_HEIGHT * 4];
     glReadPixels(0, 0, DT_WIDTH, DT_HEIGHT, GL_RGBA, GL_UNSIGNED_BYTE, px);
