@@ -450,25 +450,67 @@ def signature(judged):
     return cls
 
 
-def ddmin(lines, fails, log):
-    """Smallest-found subsequence of lines for which fails(candidates) reports failure.
-    fails takes a list of candidate line lists and returns the index of the first failing one."""
+def ddmin(items, fails, log, admissible=None):
+    """Smallest-found subsequence of items for which fails(candidates) reports failure.
+    fails takes a list of candidate item lists and returns the index of the first failing one;
+    admissible (if given) takes the same and returns whether each may be tried at all."""
     n = 2
-    while len(lines) >= 2:
-        chunk = max(1, len(lines) // n)
-        parts = [lines[i:i + chunk] for i in range(0, len(lines), chunk)]
-        cands = [p for p in parts] + [sum(parts[:i] + parts[i + 1:], []) for i in range(len(parts))]
-        cands = [c for c in cands if c and len(c) < len(lines)]
-        hit = fails(cands)
+    while len(items) >= 2:
+        chunk = max(1, len(items) // n)
+        parts = [items[i:i + chunk] for i in range(0, len(items), chunk)]
+        cands = [(True, p) for p in parts] + \
+                [(False, sum(parts[:i] + parts[i + 1:], [])) for i in range(len(parts))]
+        cands = [(sub, c) for sub, c in cands if c and len(c) < len(items)]
+        if admissible and cands:
+            ok = admissible([c for _, c in cands])
+            if not all(ok):
+                log('  shrink: %d of %d candidates leave the profile, not tried' % (
+                    len(ok) - sum(ok), len(ok)))
+            cands = [sc for sc, keep in zip(cands, ok) if keep]
+        hit = fails([c for _, c in cands]) if cands else None
         if hit is not None:
-            lines = cands[hit]
-            n = 2 if hit < len(parts) else max(n - 1, 2)
-            log('  shrink: %d ops' % len(lines))
+            subset, items = cands[hit]
+            n = 2 if subset else max(n - 1, 2)
+            log('  shrink: %d ops' % len(items))
             continue
-        if n >= len(lines):
+        if n >= len(items):
             break
-        n = min(len(lines), n * 2)
-    return lines
+        n = min(len(items), n * 2)
+    return items
+
+
+class Profile:
+    """--exact-filtering's profile while shrinking: a candidate may not sample a cube map
+    outside it (wrap CLAMP_TO_EDGE, MIN = MAG in NEAREST/LINEAR) at a draw where the original
+    sequence did not; otherwise it would shrink into a divergence of Mesa's cube sampling (it
+    ignores cube wrap modes; its cube and 2D LOD differ) instead of the one it started from.
+    The program decides by running the candidates (cubeshim-difftest --check-profile,
+    dt_profile.c); a violation is (original line, what was sampled)."""
+
+    def __init__(self, runner, lines, log=print):
+        self.r, self.lines = runner, lines
+        self.base = self.violations([list(range(len(lines)))])[0]
+        if self.base is None:
+            log('  shrink: the profile check did not complete; shrinking without it')
+        elif self.base:
+            log('  shrink: the sequence itself leaves the profile at %d draws; candidates may '
+                'too, there only' % len(self.base))
+
+    def violations(self, cands):
+        texts = ['# seed: %d\n%s' % (i, '\n'.join(self.lines[j] for j in c))
+                 for i, c in enumerate(cands)]
+        got = self.r.replay('raw', texts, ['--check-profile'])[0]
+        out = []
+        for i, c in enumerate(cands):
+            seq = got.get(i)
+            ok = seq is not None and seq.complete and all(k < len(c) for k, _ in seq.notes)
+            out.append({(c[k], note) for k, note in seq.notes} if ok else None)
+        return out
+
+    def admissible(self, cands):
+        if self.base is None:
+            return [True] * len(cands)
+        return [v is not None and v <= self.base for v in self.violations(cands)]
 
 
 def op_name(seq, where):
@@ -490,22 +532,28 @@ def shrink_key(seq, where, desc):
 
 
 def shrink(runner, judge, text, want, log=print):
-    """want = (class, shrink_key): the divergence to keep while shrinking."""
+    """want = (class, shrink_key): the divergence to keep while shrinking.  Under
+    --exact-filtering every candidate tried stays inside the profile (Profile)."""
     backend = judge.backend
+    lines = op_lines(text)
 
     def fails(cands):
-        texts = ['# seed: %d\n%s' % (i, '\n'.join(c)) for i, c in enumerate(cands)]
-        raw = runner.replay('raw', texts)[0]
+        texts = ['# seed: %d\n%s' % (i, '\n'.join(lines[j] for j in c))
+                 for i, c in enumerate(cands)]
+        fr = judge.pool.submit(runner.replay, 'raw', texts)
         oth = runner.replay(backend, texts)[0]
+        raw = fr.result()[0]
         idx = [i for i in range(len(cands)) if i in raw and i in oth]
         got = judge.judge_many([raw[i] for i in idx], [oth[i] for i in idx],
-                               [('text', '\n'.join(cands[i])) for i in idx])
+                               [('text', '\n'.join(lines[j] for j in cands[i])) for i in idx])
         for i, (cls, where, desc) in zip(idx, got):
             if (cls, shrink_key(raw[i], where, desc)) == want:
                 return i
         return None
 
-    return ddmin(op_lines(text), fails, log)
+    profile = Profile(runner, lines, log) if runner.a.exact_filtering else None
+    kept = ddmin(list(range(len(lines))), fails, log, profile.admissible if profile else None)
+    return [lines[j] for j in kept]
 
 
 # ---------------------------------------------------------------------------------------------

@@ -61,6 +61,10 @@ int dt_exec(const struct dt_op *op, const struct dt_exec_opts *o, struct dt_buf 
 void dt_exec_reset(const struct dt_exec_opts *o);       /* per-sequence executor state */
 int dt_is_draw(const char *name);
 void dt_note_draw(const struct dt_exec_opts *o, int opno, FILE *out);
+int dt_cube_complete(void);             /* the active unit's bound cube map, per the spec */
+
+/* ---- --check-profile: where a sequence samples a cube outside the exact-filtering profile ---- */
+void dt_profile_check(const struct dt_exec_opts *o, char *text, FILE *out);
 
 /* ---- the seam mask's texel values (README: "image rule") ---- */
 unsigned char dt_mask_value(unsigned target);

@@ -36,7 +36,7 @@ static int mipmapping(GLint min_filter)
 }
 
 /* The bound cube map of the active unit, per the rules quoted above. */
-static int cube_complete(void)
+int dt_cube_complete(void)
 {
     GLint base = 0, max = 1000, minf = GL_NEAREST_MIPMAP_LINEAR;
     glGetTexParameteriv(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, &base);
@@ -82,7 +82,7 @@ void dt_note_draw(const struct dt_exec_opts *o, int opno, FILE *out)
         if (!(glIsEnabled(GL_TEXTURE_1D) || glIsEnabled(GL_TEXTURE_2D) ||
               glIsEnabled(GL_TEXTURE_3D)))
             continue;
-        if (!cube_complete())
+        if (!dt_cube_complete())
             fprintf(out, "N %d D1 unit=%d\n", opno, u);
     }
     glActiveTexture((GLenum)active);

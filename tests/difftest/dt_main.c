@@ -8,6 +8,9 @@
  *   cubeshim-difftest --gen [--seed S]             print sequence S's op lines, run nothing
  *   cubeshim-difftest --replay FILE|- [--mask] ...  run the op lines of FILE (sequences
  *                                                  separated by lines "---")
+ *   cubeshim-difftest --check-profile ...          no transcript: where the sequences sample a
+ *                                                  cube outside --exact-filtering's profile
+ *                                                  (dt_profile.c; `N <k> P ...` lines)
  *
  * Each sequence gets a fresh OSMesa compatibility context with a DT_WIDTH x DT_HEIGHT RGBA framebuffer
  * (a crash or leftover state cannot leak into the next one).  Transcript, per sequence:
@@ -38,7 +41,7 @@
 struct options {
     uint64_t seed;
     long count;
-    int gen, image, fork, warm, seq_timeout;
+    int gen, image, fork, warm, check, seq_timeout;
     const char *replay, *png, *seeds;
     struct dt_exec_opts x;
 };
@@ -155,6 +158,14 @@ static int run_sequence(const struct options *o, uint64_t seed, char *text)
     while (glGetError() != GL_NO_ERROR) {
     }
     printf("S %llu\n", (unsigned long long)seed);
+    if (o->check) {
+        dt_profile_check(&o->x, text, stdout);
+        OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
+        OSMesaDestroyContext(c);
+        printf("E %llu\n", (unsigned long long)seed);
+        fflush(stdout);
+        return 1;
+    }
     int k = 0, compiling = 0;
     for (char *save = NULL, *line = strtok_r(text, "\n", &save); line;
          line = strtok_r(NULL, "\n", &save)) {
@@ -311,7 +322,8 @@ static int usage(void)
 {
     fprintf(stderr, "usage: cubeshim-difftest [--seed S] [--count N] [--seeds A,B,...] [--gen] [--replay FILE|-]\n"
                     "                         [--mask] [--notes] [--png DIR] [--no-image] [--no-fork]\n"
-                    "                         [--no-warm] [--seq-timeout SECONDS] [--exact-filtering]\n");
+                    "                         [--no-warm] [--seq-timeout SECONDS] [--exact-filtering]\n"
+                    "                         [--check-profile]\n");
     return 2;
 }
 
@@ -343,6 +355,7 @@ static int parse_args(int argc, char **argv, struct options *o)
         else if (!strcmp(a, "--no-image")) o->image = 0;
         else if (!strcmp(a, "--no-fork")) o->fork = 0;
         else if (!strcmp(a, "--no-warm")) o->warm = 0;
+        else if (!strcmp(a, "--check-profile")) o->check = 1;
         else return 0;
     }
     return 1;

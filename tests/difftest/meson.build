@@ -8,7 +8,7 @@
 dt_png = shared_module('dtpng', 'dt_image.cpp', dependencies : [oiio_dep],
   cpp_args : ['-fvisibility=default'])
 dt_exe = executable('cubeshim-difftest',
-  'dt_main.c', 'dt_gen.c', 'dt_exec.c', 'dt_draw.c', 'dt_judge.c', 'dt_enums.c', 'dt_png.c',
+  'dt_main.c', 'dt_gen.c', 'dt_exec.c', 'dt_draw.c', 'dt_judge.c', 'dt_profile.c', 'dt_enums.c', 'dt_png.c',
   c_args : ['-DDT_PNG_MODULE="' + dt_png.full_path() + '"'],
   dependencies : [osmesa_dep, dependency('zlib'), m_dep, dl_dep])
 
@@ -33,7 +33,9 @@ test('difftest-native', dt_py, args : [dt_script, 'run'] + dt_common + ['--backe
   depends : [cubeshim_lib, dt_exe, dt_fault, dt_png], env : dt_env, timeout : 300, suite : 'difftest')
 
 # The harness's rules on hand-made transcripts (each must fire where the README says, only there).
-test('difftest-rules', dt_py, args : [files('test_rules.py')], timeout : 60, suite : 'difftest')
+# With the program: the exact-filtering profile check (dt_profile.c) and a shrink kept inside it.
+test('difftest-rules', dt_py, args : [files('test_rules.py'), '--exe', dt_exe.full_path()],
+  depends : [dt_exe], env : dt_env, timeout : 120, suite : 'difftest')
 
 # Negative controls: a wrong GL (fault.c) must be found, classified as the backend's fault and,
 # for one of them, shrunk to the call that shows it.

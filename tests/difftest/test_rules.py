@@ -60,8 +60,97 @@ def test_d6():
                      seq(iv + ' | e=INVALID_ENUM v=')), 'layer')
 
 
+CUBE = ['BindTexture GL_TEXTURE_CUBE_MAP 1'] + [
+    'TexImage2D GL_TEXTURE_CUBE_MAP_%s 0 GL_RGBA 8 8 0 GL_RGBA GL_UNSIGNED_BYTE %d' % (f, 11 * k)
+    for k, f in enumerate(('POSITIVE_X', 'NEGATIVE_X', 'POSITIVE_Y', 'NEGATIVE_Y', 'POSITIVE_Z',
+                           'NEGATIVE_Z'))]
+EXACT = ['TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_MIN_FILTER GL_LINEAR',
+         'TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_MAG_FILTER GL_LINEAR',
+         'TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_WRAP_S GL_CLAMP_TO_EDGE',
+         'TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_WRAP_T GL_CLAMP_TO_EDGE']
+ENABLE = ['Enable GL_TEXTURE_CUBE_MAP']
+DRAW = ['Sphere 0.0 0.0 -0.2 0.6 8 4 N']
+
+
+def runner_for(exe):
+    import argparse
+    a = argparse.Namespace(exe=exe, launcher='', driver='llvmpipe', seq_timeout=30,
+                           gen_args=['--exact-filtering'], timeout=300, batch=50, preload=None,
+                           fault=None, exact_filtering=True)
+    return dt.Runner(a)
+
+
+def test_profile_check(runner):
+    """dt_profile.c: the draws at which a cube map is sampled outside the profile."""
+    def at(lines):
+        v = dt.Profile(runner, lines, log=lambda m: None).base
+        return None if v is None else sorted(k for k, _ in v)
+
+    good = CUBE + EXACT + ENABLE + DRAW
+    draw = len(good) - 1
+    check('profile: the four parameters, then the draw', at(good), [])
+    check('profile: WRAP_T left at REPEAT', at(CUBE + EXACT[:3] + ENABLE + DRAW), [draw - 1])
+    check('profile: MIN NEAREST, MAG LINEAR',
+          at(CUBE + [EXACT[0].replace('GL_LINEAR', 'GL_NEAREST')] + EXACT[1:] + ENABLE + DRAW),
+          [draw])
+    check('profile: an incomplete cube is not sampled (a face missing, defaults)',
+          at(CUBE[:-1] + ENABLE + DRAW), [])
+    # MIN_FILTER LINEAR alone makes the cube complete, sampled with the default REPEAT wrap
+    linear = EXACT[:1]
+    compiled = CUBE + linear + ['NewList 1 GL_COMPILE'] + EXACT + ['EndList'] + ENABLE + DRAW
+    check('profile: parameters compiled into a list, not called', at(compiled),
+          [len(compiled) - 1])
+    check('profile: ... and called before the draw',
+          at(CUBE + linear + ['NewList 1 GL_COMPILE'] + EXACT + ['EndList', 'CallList 1'] +
+             ENABLE + DRAW), [])
+    check('profile: ... COMPILE_AND_EXECUTE runs them',
+          at(CUBE + linear + ['NewList 1 GL_COMPILE_AND_EXECUTE'] + EXACT + ['EndList'] + ENABLE +
+             DRAW), [])
+    inlist = (good[:-1] + ['NewList 2 GL_COMPILE', 'BindTexture GL_TEXTURE_CUBE_MAP 2'] +
+              CUBE[1:] + linear + DRAW + ['EndList', 'CallList 2'])
+    check('profile: a draw inside a list, after the list binds an unconfigured cube',
+          at(inlist), [len(inlist) - 1])
+    pushed = good[:-1] + ['PushAttrib GL_TEXTURE_BIT', 'BindTexture GL_TEXTURE_CUBE_MAP 2'] + \
+        CUBE[1:] + linear + ['PopAttrib'] + DRAW
+    check('profile: PopAttrib brings the configured cube back', at(pushed), [])
+    check('profile: ... without it the new cube is sampled with its defaults',
+          at([l for l in pushed if l != 'PopAttrib']), [len(pushed) - 2])
+
+
+def test_profile_shrink(runner):
+    """A shrink under the profile stays inside it.  The stand-in divergence: the real one
+    needs the bug line with the whole cube sampled; a Mesa-like one shows whenever a cube is
+    sampled outside the profile, with fewer lines (no MAG or wrap parameters)."""
+    lines = CUBE + EXACT + ENABLE + ['Rotatef 10 0 0 1'] + DRAW
+    profile = dt.Profile(runner, lines, log=lambda m: None)
+    needs = set(range(1, 7)) | {7, 11, 12, 13}     # faces, MIN, the enable, the bug, the draw
+
+    def fails(cands):
+        outside = profile.violations(cands)
+        for i, c in enumerate(cands):
+            if needs <= set(c) or (outside[i] and len(outside[i]) > 0):
+                return i
+        return None
+
+    free = dt.ddmin(list(range(len(lines))), fails, lambda m: None)
+    kept = dt.ddmin(list(range(len(lines))), fails, lambda m: None, profile.admissible)
+    check('shrink without the profile ends outside it (the test can fail)',
+          bool(profile.violations([free])[0]), True)
+    check('shrink under the profile: no cube sampled outside it',
+          profile.violations([kept])[0], set())
+    check('shrink under the profile keeps the real divergence', needs <= set(kept), True)
+    check('shrink under the profile is 1-minimal among admissible candidates',
+          [fails([kept[:i] + kept[i + 1:]]) is None or
+           not profile.admissible([kept[:i] + kept[i + 1:]])[0] for i in range(len(kept))],
+          [True] * len(kept))
+
+
 def main():
     test_d6()
+    if len(sys.argv) > 2 and sys.argv[1] == '--exe':
+        runner = runner_for(sys.argv[2])
+        test_profile_check(runner)
+        test_profile_shrink(runner)
     print('%d checks failed' % len(failures) if failures else 'PASS')
     return 1 if failures else 0
 
