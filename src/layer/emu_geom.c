@@ -357,6 +357,9 @@ void cs_geom_apply(struct cs_context *c, struct cs_geom *g, const struct cs_gop 
         }
         cs_geom_eval_mesh(c, g, op->kind == GOP_EVALMESH1 ? 1 : 2, op->a, op->i, g->next_plan);
         break;
+    case GOP_GENERIC:
+        c->host->glVertexAttrib4fv(op->unit, op->f);
+        break;
     default: break;
     }
 }
@@ -540,6 +543,67 @@ E1V(glFogCoorddv, GLdouble, GOP_FOG, 0, PF, 0, 0, 0)
 #define EDGE(x) ((x) ? 1.0F : 0.0F)
 E1(glEdgeFlag, GLboolean, GOP_EDGE, 0, EDGE, 0, 0, 0)
 E1V(glEdgeFlagv, GLboolean, GOP_EDGE, 0, EDGE, 0, 0, 0)
+
+/* ---------------------------------------------------------------------------------------- */
+/* Generic attributes (GL 2.0)
+ *
+ * GL 2.1, 2.7: "Setting generic vertex attribute zero specifies a vertex; the four vertex
+ * coordinates are taken from the values of attribute zero."  Attribute zero is therefore a
+ * vertex of the capture.  The others are current state that fixed-function drawing does not
+ * use: they go to the host (legal inside its empty glBegin), and are recorded into a list's
+ * geometry item so that a replay into the capture sets them too.  Table 2.9: the N forms
+ * normalise as colours do; the others convert integers directly. */
+
+static bool generic(struct cs_context *c, struct cs_geom *g, GLuint index,
+                    GLfloat x, GLfloat y, GLfloat z, GLfloat w)
+{
+    if (index == 0)
+        return put(c, g, GOP_VERTEX, 0, x, y, z, w);
+    if (g->rec && index <= UINT8_MAX) {
+        struct cs_gop op = { .kind = GOP_GENERIC, .unit = (uint8_t)index, .f = { x, y, z, w } };
+        cs_geom_rec_op(c, g, &op);
+    }
+    return true;
+}
+
+#define GA1(s, T, CV)                                                                     \
+    static void GLAPIENTRY h_glVertexAttrib1##s(GLuint i, T a)                            \
+    { HOOK_CTX; if (generic(c, g, i, CV(a), 0, 0, 1)) c->host->glVertexAttrib1##s(i, a); } \
+    static void GLAPIENTRY h_glVertexAttrib1##s##v(GLuint i, const T *v)                  \
+    { HOOK_CTX; if (!v) return;                                                           \
+      if (generic(c, g, i, CV(v[0]), 0, 0, 1)) c->host->glVertexAttrib1##s##v(i, v); }
+#define GA2(s, T, CV)                                                                     \
+    static void GLAPIENTRY h_glVertexAttrib2##s(GLuint i, T a, T b)                       \
+    { HOOK_CTX; if (generic(c, g, i, CV(a), CV(b), 0, 1)) c->host->glVertexAttrib2##s(i, a, b); } \
+    static void GLAPIENTRY h_glVertexAttrib2##s##v(GLuint i, const T *v)                  \
+    { HOOK_CTX; if (!v) return;                                                           \
+      if (generic(c, g, i, CV(v[0]), CV(v[1]), 0, 1)) c->host->glVertexAttrib2##s##v(i, v); }
+#define GA3(s, T, CV)                                                                     \
+    static void GLAPIENTRY h_glVertexAttrib3##s(GLuint i, T a, T b, T d)                  \
+    { HOOK_CTX; if (generic(c, g, i, CV(a), CV(b), CV(d), 1))                            \
+          c->host->glVertexAttrib3##s(i, a, b, d); }                                      \
+    static void GLAPIENTRY h_glVertexAttrib3##s##v(GLuint i, const T *v)                  \
+    { HOOK_CTX; if (!v) return;                                                           \
+      if (generic(c, g, i, CV(v[0]), CV(v[1]), CV(v[2]), 1))                             \
+          c->host->glVertexAttrib3##s##v(i, v); }
+#define GA4(s, T, CV)                                                                     \
+    static void GLAPIENTRY h_glVertexAttrib4##s(GLuint i, T a, T b, T d, T e)             \
+    { HOOK_CTX; if (generic(c, g, i, CV(a), CV(b), CV(d), CV(e)))                        \
+          c->host->glVertexAttrib4##s(i, a, b, d, e); }
+#define GA4V(s, T, CV)                                                                    \
+    static void GLAPIENTRY h_glVertexAttrib4##s##v(GLuint i, const T *v)                  \
+    { HOOK_CTX; if (!v) return;                                                           \
+      if (generic(c, g, i, CV(v[0]), CV(v[1]), CV(v[2]), CV(v[3])))                      \
+          c->host->glVertexAttrib4##s##v(i, v); }
+GA1(s, GLshort, PF) GA1(f, GLfloat, PF) GA1(d, GLdouble, PF)
+GA2(s, GLshort, PF) GA2(f, GLfloat, PF) GA2(d, GLdouble, PF)
+GA3(s, GLshort, PF) GA3(f, GLfloat, PF) GA3(d, GLdouble, PF)
+GA4(s, GLshort, PF) GA4(f, GLfloat, PF) GA4(d, GLdouble, PF) GA4(Nub, GLubyte, NUB)
+GA4V(s, GLshort, PF) GA4V(f, GLfloat, PF) GA4V(d, GLdouble, PF)
+GA4V(b, GLbyte, PF) GA4V(i, GLint, PF) GA4V(ub, GLubyte, PF) GA4V(us, GLushort, PF)
+GA4V(ui, GLuint, PF)
+GA4V(Nb, GLbyte, NB) GA4V(Ns, GLshort, NS) GA4V(Ni, GLint, NI) GA4V(Nub, GLubyte, NUB)
+GA4V(Nus, GLushort, NUS) GA4V(Nui, GLuint, NUI)
 
 /* ---------------------------------------------------------------------------------------- */
 /* glMaterial inside glBegin/glEnd */
@@ -782,6 +846,18 @@ static void add_capture_slots(struct cs_context *c, struct cs_geom *g)
     SLOT(glFogCoordf); SLOT(glFogCoordfv); SLOT(glFogCoordd); SLOT(glFogCoorddv);
     SLOT(glEdgeFlag); SLOT(glEdgeFlagv);
     SLOT(glMaterialf); SLOT(glMaterialfv); SLOT(glMateriali); SLOT(glMaterialiv);
+    SLOT(glVertexAttrib1s); SLOT(glVertexAttrib1sv); SLOT(glVertexAttrib1f);
+    SLOT(glVertexAttrib1fv); SLOT(glVertexAttrib1d); SLOT(glVertexAttrib1dv);
+    SLOT(glVertexAttrib2s); SLOT(glVertexAttrib2sv); SLOT(glVertexAttrib2f);
+    SLOT(glVertexAttrib2fv); SLOT(glVertexAttrib2d); SLOT(glVertexAttrib2dv);
+    SLOT(glVertexAttrib3s); SLOT(glVertexAttrib3sv); SLOT(glVertexAttrib3f);
+    SLOT(glVertexAttrib3fv); SLOT(glVertexAttrib3d); SLOT(glVertexAttrib3dv);
+    SLOT(glVertexAttrib4s); SLOT(glVertexAttrib4sv); SLOT(glVertexAttrib4f);
+    SLOT(glVertexAttrib4fv); SLOT(glVertexAttrib4d); SLOT(glVertexAttrib4dv);
+    SLOT(glVertexAttrib4Nub); SLOT(glVertexAttrib4bv); SLOT(glVertexAttrib4iv);
+    SLOT(glVertexAttrib4ubv); SLOT(glVertexAttrib4usv); SLOT(glVertexAttrib4uiv);
+    SLOT(glVertexAttrib4Nbv); SLOT(glVertexAttrib4Nsv); SLOT(glVertexAttrib4Niv);
+    SLOT(glVertexAttrib4Nubv); SLOT(glVertexAttrib4Nusv); SLOT(glVertexAttrib4Nuiv);
 #undef SLOT_VERTEX
 #undef SLOT_COLOR
 #undef SLOT_TEX

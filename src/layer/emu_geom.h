@@ -37,6 +37,8 @@ enum cs_gop_kind {
     GOP_END,
     GOP_EVALMESH1,       /* a: mode; i[0..1] */
     GOP_EVALMESH2,       /* a: mode; i[0..3] */
+    GOP_GENERIC,         /* unit: generic attribute index >= 1; f: x y z w (attribute 0 is
+                          * GOP_VERTEX) */
 };
 
 #define GOP_F_ARRAYS 1u  /* BEGIN of a vertex-array draw: current values are restored after it */
@@ -95,7 +97,7 @@ struct cs_geom_eval {              /* the maps of one dimension, read lazily per
 struct cs_geom_rec;                /* the display list being compiled (emu_lists.c) */
 struct cs_geom_arrays;             /* vertex-array state read back for ArrayElement */
 
-#define CS_GEOM_SLOTS 200
+#define CS_GEOM_SLOTS 256
 
 struct cs_geom {
     unsigned nunits;               /* texture coordinate sets captured (≤ CS_EMU_UNITS) */

@@ -338,6 +338,7 @@ void cs_geom_rec_op(struct cs_context *c, struct cs_geom *g, const struct cs_gop
         item_push(r, op);
         break;
     case GOP_MATERIAL:
+    case GOP_GENERIC:                     /* outside an item the host segment holds it */
         if (r->item_open || r->in_begin) {
             cs_geom_rec_vertex_item(c, g);
             item_push(r, op);

@@ -11,8 +11,8 @@
  * The same program runs on the raw host and under the layer; the images are compared by the
  * test driver (run_geom.py).  Immediate mode uses every glVertex/glNormal/glColor/
  * glSecondaryColor/glTexCoord/glMultiTexCoord/glFogCoord/glEdgeFlag form, every primitive
- * mode, glMaterial between primitives, and checks that the current values after a glEnd are
- * the last ones given.
+ * mode, glMaterial between primitives, every glVertexAttrib form (attribute zero as the
+ * vertex), and checks that the current values after a glEnd are the last ones given.
  */
 #include "geom_scene.h"
 
@@ -235,6 +235,115 @@ static void forms_grid(bool lit)
     }
 }
 
+/* Generic attribute zero as the vertex (GL 2.1, 2.7), form 0..26; the coordinates are 0 or 1,
+ * which every form (the unsigned normalized ones included) expresses exactly. */
+static void generic_form(int form, int x, int y)
+{
+    const GLshort s[4] = { (GLshort)x, (GLshort)y, 0, 1 };
+    const GLfloat f[4] = { (GLfloat)x, (GLfloat)y, 0, 1 };
+    const GLdouble d[4] = { x, y, 0, 1 };
+    const GLbyte b[4] = { (GLbyte)x, (GLbyte)y, 0, 1 };
+    const GLint i[4] = { x, y, 0, 1 };
+    const GLubyte ub[4] = { (GLubyte)x, (GLubyte)y, 0, 1 }, nub[4] = { (GLubyte)(x * 255),
+                                                                        (GLubyte)(y * 255), 0, 255 };
+    const GLushort us[4] = { (GLushort)x, (GLushort)y, 0, 1 }, nus[4] = { (GLushort)(x * 65535),
+                                                                          (GLushort)(y * 65535), 0, 65535 };
+    const GLuint ui[4] = { (GLuint)x, (GLuint)y, 0, 1 }, nui[4] = { x ? 0xffffffffu : 0,
+                                                                    y ? 0xffffffffu : 0, 0, 0xffffffffu };
+    switch (form % 27) {
+    case 0: glVertexAttrib2s(0, s[0], s[1]); break;
+    case 1: glVertexAttrib2sv(0, s); break;
+    case 2: glVertexAttrib2f(0, f[0], f[1]); break;
+    case 3: glVertexAttrib2fv(0, f); break;
+    case 4: glVertexAttrib2d(0, d[0], d[1]); break;
+    case 5: glVertexAttrib2dv(0, d); break;
+    case 6: glVertexAttrib3s(0, s[0], s[1], s[2]); break;
+    case 7: glVertexAttrib3sv(0, s); break;
+    case 8: glVertexAttrib3f(0, f[0], f[1], f[2]); break;
+    case 9: glVertexAttrib3fv(0, f); break;
+    case 10: glVertexAttrib3d(0, d[0], d[1], d[2]); break;
+    case 11: glVertexAttrib3dv(0, d); break;
+    case 12: glVertexAttrib4s(0, s[0], s[1], s[2], s[3]); break;
+    case 13: glVertexAttrib4sv(0, s); break;
+    case 14: glVertexAttrib4f(0, f[0], f[1], f[2], f[3]); break;
+    case 15: glVertexAttrib4fv(0, f); break;
+    case 16: glVertexAttrib4d(0, d[0], d[1], d[2], d[3]); break;
+    case 17: glVertexAttrib4dv(0, d); break;
+    case 18: glVertexAttrib4bv(0, b); break;
+    case 19: glVertexAttrib4iv(0, i); break;
+    case 20: glVertexAttrib4ubv(0, ub); break;
+    case 21: glVertexAttrib4usv(0, us); break;
+    case 22: glVertexAttrib4uiv(0, ui); break;
+    case 23: glVertexAttrib4Nub(0, nub[0], nub[1], nub[2], nub[3]); break;
+    case 24: glVertexAttrib4Nubv(0, nub); break;
+    case 25: glVertexAttrib4Nusv(0, nus); break;
+    default: glVertexAttrib4Nuiv(0, nui); break;
+    }
+}
+
+/* Generic attribute 1 (not used by fixed-function drawing: it is current state), form 0..13. */
+static void generic1_form(int form, float v)
+{
+    const GLshort s[4] = { (GLshort)(v * 100), 2, 3, 4 };
+    const GLbyte nb[4] = { (GLbyte)(v * 127), 0, 0, 127 };
+    const GLint ni[4] = { (GLint)(v * 2147483647.0), 0, 0, 2147483647 };
+    switch (form % 14) {
+    case 0: glVertexAttrib1f(1, v); break;
+    case 1: glVertexAttrib1fv(1, &v); break;
+    case 2: glVertexAttrib1d(1, v); break;
+    case 3: { GLdouble d = v; glVertexAttrib1dv(1, &d); break; }
+    case 4: glVertexAttrib1s(1, s[0]); break;
+    case 5: glVertexAttrib1sv(1, s); break;
+    case 6: glVertexAttrib2f(1, v, 2); break;
+    case 7: glVertexAttrib3f(1, v, 2, 3); break;
+    case 8: glVertexAttrib4Nbv(1, nb); break;
+    case 9: glVertexAttrib4Nsv(1, (const GLshort[4]){ (GLshort)(v * 32767), 0, 0, 32767 }); break;
+    case 10: glVertexAttrib4Niv(1, ni); break;
+    case 11: glVertexAttrib4Nusv(1, (const GLushort[4]){ 1, 2, 3, 4 }); break;
+    case 12: glVertexAttrib4Nuiv(1, (const GLuint[4]){ 1, 2, 3, 4 }); break;
+    default: glVertexAttrib4f(1, v, 2, 3, 4); break;
+    }
+}
+
+/* Attribute 1 keeps one form (one size) through each glBegin/glEnd: Mesa splits a list's
+ * quads differently after a size change inside one, which the layer need not predict. */
+void generic_row(int first, bool trailing)
+{
+    static const int corner[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+    if (gl_version() < 20)
+        return;
+    for (int k = 0; k < 9; k++) {
+        glPushMatrix();
+        glTranslatef(-2.2F + 0.5F * (float)k, -2.3F, 0.3F);
+        glScalef(0.45F, 0.45F, 1);
+        glBegin(GL_QUADS);
+        for (int v = 0; v < 4; v++) {
+            glNormal3f(0.3F * (float)(v - 1), 0.4F, 0.8F);
+            glColor3f(0.2F + 0.1F * (float)v, 0.8F, 0.4F);
+            glTexCoord2i(corner[v][0], corner[v][1]);
+            generic1_form(first + k, 0.25F * (float)v);
+            generic_form(first + 4 * k + v, corner[v][0], corner[v][1]);
+        }
+        glEnd();
+        glPopMatrix();
+    }
+    if (!trailing)
+        return;
+    /* A glBegin/glEnd of no vertex that only sets attribute 1 */
+    glBegin(GL_POINTS);
+    glVertexAttrib4f(1, 0.5F, 0.25F, 0.125F, 2.0F);
+    glEnd();
+}
+
+void generic_check(float x, float y, float z, float w)
+{
+    if (gl_version() < 20)
+        return;
+    GLfloat a[4];
+    glGetVertexAttribfv(1, GL_CURRENT_VERTEX_ATTRIB, a);
+    GEOM_EXPECT(a[0] == x && a[1] == y && a[2] == z && a[3] == w);
+}
+
 /* Polygon mode LINE: the edge flag decides which edges are drawn. */
 static void edge_flags(void)
 {
@@ -384,6 +493,9 @@ void scene_immediate(void)
     modes();
     glEnable(GL_TEXTURE_2D);
     current_after();
+    generic_row(0, false);
+    generic_row(9 * 4, true);
+    generic_check(0.5F, 0.25F, 0.125F, 2.0F);   /* the last value given inside a glBegin/glEnd */
     glDisable(GL_TEXTURE_2D);
     GEOM_ERROR(GL_NO_ERROR);
 }

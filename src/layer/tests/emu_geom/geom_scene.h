@@ -21,5 +21,12 @@ extern bool geom_no_lists;
 void sphere_immediate(float radius, int nu, int nv);
 /** Unit-sphere point, normal, and parameters of grid point (i, j) of nu × nv. */
 void sphere_point(int i, int j, int nu, int nv, float p[3], float uv[2]);
+/** A row of 9 quads whose vertices are generic attribute zero, every glVertexAttrib form from
+ * `first` on, generic attribute 1 set beside them, in quad k by form first + k (0.25 × the corner),
+ * and with `trailing` last set to (0.5, 0.25, 0.125, 2) in a glBegin/glEnd of no vertex
+ * (GL 2.0 contexts only). */
+void generic_row(int first, bool trailing);
+/** Generic attribute 1 is current with this value (GL 2.0 contexts only). */
+void generic_check(float x, float y, float z, float w);
 /** The GL version as major*10 + minor. */
 int gl_version(void);

@@ -217,6 +217,25 @@ static void material_list(void)
     glDisable(GL_LIGHTING);
 }
 
+/* Generic attribute zero as the vertex, compiled (GL 2.1, 2.7), and attribute 1 set inside the
+ * list's glBegin/glEnd: current after the call.  The last vertex's attribute 1 is form
+ * 7 + 8 of generic1_form, glVertexAttrib1fv(1, {0.75}).  (A trailing glBegin/glEnd of
+ * no vertex is left out here: Mesa mishandles it in a list, geom_list_current.c.) */
+static void generic_list(void)
+{
+    GLuint l = glGenLists(1);
+    glNewList(l, GL_COMPILE);
+    generic_row(7, false);
+    glEndList();
+    glVertexAttrib4f(1, 0, 0, 0, 1);
+    glPushMatrix();
+    glTranslatef(0.2F, 4.1F, 0);
+    glCallList(l);
+    glPopMatrix();
+    generic_check(0.75F, 0, 0, 1);
+    glDeleteLists(l, 1);
+}
+
 /* Textured, lit GL_QUADS compiled into a list (the host splits a list's quads its own way). */
 static void quads_list(void)
 {
@@ -301,6 +320,7 @@ void scene_lists(void)
     split_and_inside();
     material_list();
     quads_list();
+    generic_list();
     deletion_and_nesting_limit();
     GEOM_ERROR(GL_NO_ERROR);
 }

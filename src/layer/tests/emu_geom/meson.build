@@ -40,6 +40,17 @@ test('emu_geom evaluators keep current values', geom_eval_current, suite : 'emu_
      env : ['LD_PRELOAD=' + geomtest_lib.full_path(), 'CUBESHIM_BACKEND=geomtest'],
      depends : [geomtest_lib])
 
+geom_list_current = executable('geom_list_current', 'geom_list_current.c', geom_helpers,
+  dependencies : [osmesa_dep, oiio_dep, m_dep])
+# GL 2.1, 5.4 and 2.7: a list's glBegin/glEnd of attributes only leaves them current.  Mesa
+# 22.3 leaves uninitialised values (a finding: the raw run is expected to fail).
+test('emu_geom mesa finding: a list of attributes only leaves garbage current', geom_list_current,
+     should_fail : true, suite : ['emu_geom', 'mesa-findings'])
+test('emu_geom a list of attributes only leaves them current', geom_list_current,
+     suite : 'emu_geom',
+     env : ['LD_PRELOAD=' + geomtest_lib.full_path(), 'CUBESHIM_BACKEND=geomtest'],
+     depends : [geomtest_lib])
+
 test('emu_geom errors', geom_errors, suite : 'emu_geom',
      env : ['LD_PRELOAD=' + geomtest_lib.full_path(), 'CUBESHIM_BACKEND=geomtest'],
      depends : [geomtest_lib])
@@ -92,6 +103,10 @@ if clip_have_front
     ['lists shared', 'shared', 'reflect'],
     ['lists compiled off, called on', 'cubelists', 'reflect'],
   ]
+  test('emu_geom clip a list of attributes only leaves them current', geom_list_current,
+       args : ['--cube'],
+       env : ['LD_PRELOAD=' + cubeshim_lib.full_path(), 'CUBESHIM_BACKEND=clip'],
+       depends : [cubeshim_lib], suite : 'emu_geom')
   test('emu_geom clip evaluators keep current values', geom_eval_current, args : ['--cube'],
        env : ['LD_PRELOAD=' + cubeshim_lib.full_path(), 'CUBESHIM_BACKEND=clip'],
        depends : [cubeshim_lib], suite : 'emu_geom')
