@@ -476,6 +476,7 @@ void cs_emu_detach(struct cs_context *c)
     if (e->backend && e->backend->detach)
         e->backend->detach(c);
     cs_emu_geom_fini(c);
+    emu_cube_params_free(c);
     /* Not current any more: memory only; the host frees its objects with the context. */
     pthread_mutex_lock(&c->share->lock);
     emu_texture_release(c, c->st.defaults[CS_TARGET_CUBE], false);

@@ -581,14 +581,19 @@ GET_TEXGEN(dv, GLdouble)
 
 /* ---------------------------------------------------------------------------------------- */
 /* Attribute stack: the host keeps its own (depth and errors are its); the shadow mirrors the
- * cube enable, cube binding, texgen modes and active unit of each frame it accepted. */
+ * cube enable, cube binding, texgen modes and active unit of each frame it accepted, and the
+ * bound cube objects' parameters (emu_cube_params_push). */
 
 static void GLAPIENTRY emu_glPushAttrib(GLbitfield mask)
 {
     struct cs_context *c = cs_ctx();
     cs_stash_host_error(c);
     c->host->glPushAttrib(mask);
-    if (cs_host_error_after(c) == 0 && !cs_state_push_attrib(&c->st, mask))
+    if (cs_host_error_after(c) != 0)
+        return;
+    if (cs_state_push_attrib(&c->st, mask))
+        emu_cube_params_push(c, mask);
+    else
         cs_error_once("attrib-depth", "glPushAttrib: the layer's attribute stack (%d) is "
                       "shallower than the host's; cube-map state of deeper frames is lost",
                       CS_MAX_ATTRIB_DEPTH);
@@ -599,8 +604,12 @@ static void GLAPIENTRY emu_glPopAttrib(void)
     struct cs_context *c = cs_ctx();
     cs_stash_host_error(c);
     c->host->glPopAttrib();
-    if (cs_host_error_after(c) == 0 && cs_state_pop_attrib(&c->st))
-        c->st.serial++;
+    if (cs_host_error_after(c) == 0) {
+        /* The saved objects' parameters first: the shadow frame still holds them. */
+        emu_cube_params_pop(c);
+        if (cs_state_pop_attrib(&c->st))
+            c->st.serial++;
+    }
     emu_share_reap(c);
 }
 

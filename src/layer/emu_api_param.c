@@ -9,6 +9,8 @@
  */
 #include "emu_internal.h"
 
+#include <stdlib.h>
+
 static struct cs_emu_context *emu(struct cs_context *c) { return cs_emu(c); }
 
 static int floor_log2(GLsizei v)
@@ -153,6 +155,145 @@ GET_TEX_PARAM(iv, GLint, G_IV)
 GET_TEX_PARAM(fv, GLfloat, G_FV)
 GET_TEX_PARAM(Iiv, GLint, G_IIV)
 GET_TEX_PARAM(Iuiv, GLuint, G_IUIV)
+
+/* ---------------------------------------------------------------------------------------- */
+/* The attribute stack's part of cube objects.  GL 1.3, 6.1.14: "When PushAttrib is called with
+ * TEXTURE_BIT set, the priorities, border colors, filter modes, and wrap modes of the currently
+ * bound texture objects, as well as the current texture bindings and enables, are pushed onto
+ * the attribute stack. (Unbound texture objects are not pushed or restored.) When an attribute
+ * set that includes texture information is popped, the bindings and enables are first restored
+ * to their pushed values, then the bound texture objects' priorities, border colors, filter
+ * modes, and wrap modes are restored to their pushed values."  A cube object's parameters live
+ * in its faces' host textures, which the host's own stack never sees bound: the layer saves
+ * them, every parameter the host (Mesa) saves with the object (the 1.2 LOD and level ones
+ * too), read from face 0 and put back on all six (regress/clip-popattrib-cube-params, 5289). */
+
+static const GLenum attrib_pnames[] = {
+    GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T,
+    GL_TEXTURE_WRAP_R, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY, GL_TEXTURE_MIN_LOD,
+    GL_TEXTURE_MAX_LOD, GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL, GL_TEXTURE_LOD_BIAS,
+    GL_GENERATE_MIPMAP, GL_TEXTURE_COMPARE_MODE, GL_TEXTURE_COMPARE_FUNC, GL_DEPTH_TEXTURE_MODE,
+};
+#define NPARAMS (sizeof attrib_pnames / sizeof attrib_pnames[0])
+
+struct saved_cube {
+    struct cs_texture *t;             /* kept alive by the shadow frame's binding */
+    GLfloat v[NPARAMS][4];
+    unsigned ok;                      /* bit k: attrib_pnames[k] read */
+};
+struct emu_param_frame {
+    size_t n;
+    struct saved_cube cube[];
+};
+
+/* Enum and integer values go back as integers (exact), the others as floats. */
+static bool float_param(GLenum pname)
+{
+    return pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_PRIORITY ||
+           pname == GL_TEXTURE_MIN_LOD || pname == GL_TEXTURE_MAX_LOD ||
+           pname == GL_TEXTURE_LOD_BIAS;
+}
+
+static bool face_save(struct cs_context *c, int face, void *arg)
+{
+    struct saved_cube *s = arg;
+    (void)face;
+    cs_stash_host_error(c);
+    for (size_t k = 0; k < NPARAMS; k++) {
+        if (float_param(attrib_pnames[k])) {
+            c->host->glGetTexParameterfv(GL_TEXTURE_2D, attrib_pnames[k], s->v[k]);
+        } else {
+            GLint i = 0;
+            c->host->glGetTexParameteriv(GL_TEXTURE_2D, attrib_pnames[k], &i);
+            s->v[k][0] = (GLfloat)i;
+        }
+        if (c->host->glGetError() == GL_NO_ERROR)
+            s->ok |= 1u << k;
+    }
+    return false;
+}
+
+static bool face_restore(struct cs_context *c, int face, void *arg)
+{
+    const struct saved_cube *s = arg;
+    (void)face;
+    cs_stash_host_error(c);
+    for (size_t k = 0; k < NPARAMS; k++) {
+        if (!(s->ok & (1u << k)))
+            continue;
+        if (float_param(attrib_pnames[k]))
+            c->host->glTexParameterfv(GL_TEXTURE_2D, attrib_pnames[k], s->v[k]);
+        else
+            c->host->glTexParameteri(GL_TEXTURE_2D, attrib_pnames[k], (GLint)s->v[k][0]);
+    }
+    while (c->host->glGetError() != GL_NO_ERROR)
+        ;
+    return true;
+}
+
+void emu_cube_params_push(struct cs_context *c, GLbitfield mask)
+{
+    int d = c->st.attrib_depth - 1;
+    if (d < 0 || d >= CS_MAX_ATTRIB_DEPTH)
+        return;
+    struct cs_emu_context *e = emu(c);
+    free(e->param_frame[d]);
+    e->param_frame[d] = NULL;
+    if (!(mask & GL_TEXTURE_BIT))
+        return;
+    unsigned nunits = c->st.nunits < CS_MAX_UNITS ? c->st.nunits : CS_MAX_UNITS;
+    struct emu_param_frame *f = calloc(1, sizeof *f + nunits * sizeof f->cube[0]);
+    if (!f) {
+        emu_oom(c, "glPushAttrib");
+        return;
+    }
+    pthread_mutex_lock(&c->share->lock);
+    for (unsigned u = 0; u < nunits; u++) {
+        struct cs_texture *t = c->st.unit[u].bound[CS_TARGET_CUBE];
+        bool seen = !t;
+        for (size_t i = 0; i < f->n && !seen; i++)
+            seen = f->cube[i].t == t;
+        struct cs_emu_texture *x = seen ? NULL : cs_emu_texture(c, t);
+        if (!x)
+            continue;
+        struct saved_cube *s = &f->cube[f->n++];
+        s->t = t;
+        emu_with_faces(c, x, 1u, face_save, s);
+    }
+    pthread_mutex_unlock(&c->share->lock);
+    e->param_frame[d] = f;
+}
+
+void emu_cube_params_pop(struct cs_context *c)
+{
+    int d = c->st.attrib_depth - 1;
+    if (d < 0 || d >= CS_MAX_ATTRIB_DEPTH || !emu(c)->param_frame[d])
+        return;
+    struct emu_param_frame *f = emu(c)->param_frame[d];
+    emu(c)->param_frame[d] = NULL;
+    pthread_mutex_lock(&c->share->lock);
+    for (size_t i = 0; i < f->n; i++) {
+        struct saved_cube *s = &f->cube[i];
+        struct cs_emu_texture *x = cs_emu_texture(c, s->t);
+        if (!x)
+            continue;
+        emu_with_faces(c, x, 0x3f, face_restore, s);
+        for (size_t k = 0; k < NPARAMS; k++)
+            if (s->ok & (1u << k))
+                cs_texture_set_param(s->t, attrib_pnames[k], (GLint)s->v[k][0]);
+        emu_cube_changed(c, s->t);
+    }
+    pthread_mutex_unlock(&c->share->lock);
+    free(f);
+}
+
+void emu_cube_params_free(struct cs_context *c)
+{
+    for (int d = 0; d < CS_MAX_ATTRIB_DEPTH; d++) {
+        free(emu(c)->param_frame[d]);
+        emu(c)->param_frame[d] = NULL;
+    }
+}
 
 /* ---------------------------------------------------------------------------------------- */
 /* TexStorage2D and GenerateMipmap on the whole cube map */

@@ -96,6 +96,9 @@ struct cs_emu_context {
 
     /* Layer-only state. */
     bool seamless;                   /* TEXTURE_CUBE_MAP_SEAMLESS: recorded, not applied */
+    /* Per shadow attribute frame (same index): the parameters of the cube objects bound when
+     * glPushAttrib(TEXTURE_BIT) ran (emu_api_param.c), NULL for a frame without it. */
+    struct emu_param_frame *param_frame[CS_MAX_ATTRIB_DEPTH];
     struct cs_texture **cube_hi;     /* cube bindings of units CS_MAX_UNITS .. max_units - 1 */
     struct emu_proxy proxy;
     GLuint glsl_checked;             /* last program object looked at for samplerCube */
@@ -164,6 +167,14 @@ void emu_error(struct cs_context *c, GLenum err, const char *caller);
 
 /** Limits for src/core's TexImage validation. */
 void emu_tex_limits(const struct cs_emu_context *e, struct cs_tex_limits *lim);
+
+/** glPushAttrib: save the parameters of the cube objects bound on the units into the shadow's
+ * newest attribute frame (call after the shadow pushed it; share lock not held). */
+void emu_cube_params_push(struct cs_context *c, GLbitfield mask);
+/** glPopAttrib: restore them from the shadow's newest frame (call before the shadow pops it). */
+void emu_cube_params_pop(struct cs_context *c);
+/** Context teardown: free the frames left. */
+void emu_cube_params_free(struct cs_context *c);
 
 /** A cube map's images or parameters changed: bump the serials, tell the backend. */
 void emu_cube_changed(struct cs_context *c, struct cs_texture *t);
