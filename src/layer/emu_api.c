@@ -9,6 +9,7 @@
  * shadow table of the share group.  The images and parameters half is emu_api_image.c.
  */
 #include "emu_internal.h"
+#include "emu_geom.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -599,12 +600,35 @@ static void GLAPIENTRY emu_glPushAttrib(GLbitfield mask)
                       CS_MAX_ATTRIB_DEPTH);
 }
 
+/* Mesa 22.3 (llvmpipe and softpipe): after glPopAttrib has restored the current values
+ * (CURRENT_BIT), a glDrawArrays without the matching array can still draw with the value set
+ * before the pop, though glGetFloatv reports the restored one; immediate mode sees the right
+ * one.  The layer draws from client arrays, so it sets the restored values again (regress/
+ * clip-popattrib-current-colour, seed 6973). */
+static void reissue_current(struct cs_context *c)
+{
+    struct cs_geom *g = cs_geom(c);
+    if (!g)
+        return;
+    struct cs_emu_vertex cur;
+    cs_emu_lists_suspend(c);
+    cs_geom_query_current(c, g, &cur);
+    unsigned attrs = CS_ATTR_NORMAL | CS_ATTR_COLOR | CS_ATTR_SECONDARY | CS_ATTR_FOG |
+                     CS_ATTR_EDGE | (((1u << g->nunits) - 1) * CS_ATTR_TEX0);
+    cs_geom_restore_current(c, g, &cur, attrs);
+    cs_emu_lists_resume(c);
+}
+
 static void GLAPIENTRY emu_glPopAttrib(void)
 {
     struct cs_context *c = cs_ctx();
+    int d = c->st.attrib_depth;
+    GLbitfield mask = d > 0 && c->st.attrib ? c->st.attrib[d - 1].mask : 0;
     cs_stash_host_error(c);
     c->host->glPopAttrib();
     if (cs_host_error_after(c) == 0) {
+        if (mask & GL_CURRENT_BIT)
+            reissue_current(c);
         /* The saved objects' parameters first: the shadow frame still holds them. */
         emu_cube_params_pop(c);
         if (cs_state_pop_attrib(&c->st))
