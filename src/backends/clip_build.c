@@ -614,38 +614,115 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
     return true;
 }
 
-/* The split points u[0..m-1] (increasing) of the segment pa-pb, moved where the host's line
- * rasterization gives each pixel the piece that holds its centre.  GL 1.3, 3.4.1: a segment
- * produces the fragment of pixel X when it exits X's diamond |x - xc| + |y - yc| < 1/2, so a
- * split point between X's centre and X's exit (along the segment) gave X to the second piece,
- * drawn with the face beyond the boundary, though X's centre is before it (regress/
- * clip-line-split-diamond, seed 5960).  Such a point moves past the exit, by 2-3/256 of a pixel
- * (the host's grid): only X's fragment changes piece.  A point in no diamond, or before its
- * pixel's centre, is where it should be.  Segments the host clips are left alone. */
+/* ------------------------------------------------------------------------------------------ */
+/* Points splitting a line segment
+ *
+ * The host rasterizes an x-major segment (y-major alike) one pixel per column: GL 1.3 3.4.1's
+ * diamond exit, which llvmpipe draws as a parallelogram one pixel high, so column x's pixel is
+ * the row k with k <= y(x's centre) < k + 1, and a segment draws the pixel whose diamond it
+ * leaves.  A segment cut into pieces at the face boundaries must pick the same pixels, each
+ * from the piece whose face holds its centre:
+ *  - the piece that leaves a pixel's diamond draws it, so the split point must lie past the
+ *    exit of the last column before the boundary and before the exit of the first one after
+ *    it (regress/clip-line-split-diamond, seed 5960: a point between a centre and its exit
+ *    gave that pixel to the next piece and its face);
+ *  - the pieces run from the split point rounded to the host's 1/256 grid, a little off the
+ *    line: no column may see its row boundary between the line and the piece (regress/
+ *    clip-line-split-row, seed 5769).
+ * So the point moves, a grid step at a time, to the nearest place inside that interval where
+ * neither holds.  Segments the host clips are left alone. */
+
+/* u of the point of the segment (clip coordinates ca -> cb) whose window coordinate `major`
+ * is `value` (the projective map inverted), or -1. */
+static double u_at(const struct clip_window *w, const double ca[4], const double cb[4], int major,
+                   double value)
+{
+    double ndc = (value - w->viewport[major]) / (0.5 * w->viewport[2 + major]) - 1;
+    double den = (cb[major] - ca[major]) - ndc * (cb[3] - ca[3]);
+    return den != 0 ? (ndc * ca[3] - ca[major]) / den : -1;
+}
+
+/* Does the piece q1-q2 of the line a-b pick another row than a-b in some column over it (or
+ * column per row, y-major)?  The decision points are the column centres at integer rows. */
+static bool line_piece_flips(const double a[2], const double b[2], const double q1[2],
+                             const double q2[2], int major, double snap)
+{
+    int minor = 1 - major;
+    double dq = q2[major] - q1[major];
+    if (dq == 0)
+        return false;
+    double lo = fmin(q1[major], q2[major]), hi = fmax(q1[major], q2[major]);
+    for (double m = ceil(lo - 0.5) + 0.5; m <= hi; m += 1) {
+        double y = q1[minor] + (m - q1[major]) / dq * (q2[minor] - q1[minor]);
+        for (double k = floor(y) - 1; k <= y + 1; k += 1) {
+            double p[2];
+            p[major] = m;
+            p[minor] = k;
+            double d1 = side(a, b, p[0], p[1], snap), d2 = side(q1, q2, p[0], p[1], snap);
+            if ((d1 > 0) != (d2 > 0) || (d1 < 0) != (d2 < 0))
+                return true;
+        }
+    }
+    return false;
+}
+
+/* Where the line a-b (travelling `dir` along `major`) leaves the diamond of column centre
+ * mc's pixel, along the major axis; no diamond met: mc itself. */
+static double diamond_exit(const double a[2], const double b[2], int major, double dir, double mc)
+{
+    int minor = 1 - major;
+    double slope = (b[minor] - a[minor]) / (b[major] - a[major]);
+    double y = a[minor] + (mc - a[major]) * slope, d = y - (floor(y) + 0.5);
+    if (fabs(d) >= 0.5)
+        return mc;
+    double lo = 0, hi = 0.5;               /* t + |d + slope dir t| grows with t: bisect */
+    for (int i = 0; i < 40; i++) {
+        double t = 0.5 * (lo + hi);
+        *(t + fabs(d + slope * dir * t) < 0.5 ? &lo : &hi) = t;
+    }
+    return mc + dir * hi;
+}
+
+/* The split points u[0..m-1] (increasing) of the segment pa-pb, placed as above. */
 static void place_on_segment(const struct clip_window *w, const float *pa, const float *pb,
                              double *u, size_t m)
 {
-    double A[2], B[2];
+    double A[2], B[2], ca[4], cb[4];
     if (!to_window(w, pa, A) || !to_window(w, pb, B))
         return;
+    to_clip(w, pa, ca);
+    to_clip(w, pb, cb);
     int major = fabs(B[0] - A[0]) >= fabs(B[1] - A[1]) ? 0 : 1;
-    double len = B[major] - A[major], dir = len > 0 ? 1 : -1;
+    double len = B[major] - A[major], dir = len > 0 ? 1 : -1, g = 1 / w->snap;
     if (fabs(len) < 1)
         return;
-    double step = 1 / (fabs(len) * w->snap);
+    double prev[2] = { A[0], A[1] }, prev_u = 0;
     for (size_t k = 0; k < m; k++) {
-        double P[2], limit = k + 1 < m ? u[k + 1] : 1;
-        if (!edge_window(w, pa, pb, u[k], P))
-            continue;
-        double c[2] = { floor(P[0]) + 0.5, floor(P[1]) + 0.5 };
-        if (fabs(P[0] - c[0]) + fabs(P[1] - c[1]) >= 0.5 || (P[major] - c[major]) * dir < 0)
-            continue;
-        double v = u[k];
-        int out = 0;
-        while (out < 3 && (v += step) < limit && edge_window(w, pa, pb, v, P))
-            out = fabs(P[0] - c[0]) + fabs(P[1] - c[1]) >= 0.5 ? out + 1 : 0;
-        if (out == 3)
-            u[k] = v;
+        double P[2], N[2], next_u = k + 1 < m ? u[k + 1] : 1;
+        if (!edge_window(w, pa, pb, u[k], P) || !edge_window(w, pa, pb, next_u, N))
+            return;
+        /* The columns before and after the boundary, and the interval their exits leave. */
+        double c1 = dir > 0 ? floor(P[major] - 0.5) + 0.5 : ceil(P[major] - 0.5) + 0.5;
+        double lo = diamond_exit(A, B, major, dir, c1) + 2 * g * dir;
+        double hi = diamond_exit(A, B, major, dir, c1 + dir) - 2 * g * dir;
+        double t0 = (P[major] - lo) * dir < 0 ? lo : (P[major] - hi) * dir > 0 ? hi : P[major];
+        t0 = nearbyint(t0 * w->snap) / w->snap;
+        for (int j = 0; j <= 512; j++) {
+            double t = t0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * g * dir;
+            if ((t - lo) * dir < 0 || (t - hi) * dir > 0)
+                continue;
+            double v = u_at(w, ca, cb, major, t);
+            if (!(v > prev_u && v < next_u) || !edge_window(w, pa, pb, v, P))
+                continue;
+            if (!line_piece_flips(A, B, prev, P, major, w->snap) &&
+                !line_piece_flips(A, B, P, N, major, w->snap)) {
+                u[k] = v;
+                break;
+            }
+        }
+        prev_u = u[k];
+        if (!edge_window(w, pa, pb, u[k], prev))
+            return;
     }
 }
 
