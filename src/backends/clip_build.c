@@ -627,10 +627,14 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
  *    it (regress/clip-line-split-diamond, seed 5960: a point between a centre and its exit
  *    gave that pixel to the next piece and its face);
  *  - the pieces run from the split point rounded to the host's 1/256 grid, a little off the
- *    line: no column may see its row boundary between the line and the piece (regress/
- *    clip-line-split-row, seed 5769).
+ *    line: no column may see its row boundary between the line and the piece, and no piece
+ *    of a nearly diagonal segment may have the other major axis (regress/clip-line-split-row,
+ *    seed 5769).
  * So the point moves, a grid step at a time, to the nearest place inside that interval where
- * neither holds.  Segments the host clips are left alone. */
+ * neither holds.  Segments the host clips are left alone.  Open: along a nearly diagonal
+ * segment every rounded position keeps about the same offset from the line, so when that
+ * offset is on the wrong side of a decision point no position helps (seed 6177, a row
+ * boundary 0.0009 px from a 45.01-degree line); the point then stays. */
 
 /* u of the point of the segment (clip coordinates ca -> cb) whose window coordinate `major`
  * is `value` (the projective map inverted), or -1. */
@@ -642,16 +646,18 @@ static double u_at(const struct clip_window *w, const double ca[4], const double
     return den != 0 ? (ndc * ca[3] - ca[major]) / den : -1;
 }
 
-/* Does the piece q1-q2 of the line a-b pick another row than a-b in some column over it (or
- * column per row, y-major)?  The decision points are the column centres at integer rows. */
+/* Does the piece q1-q2 of the line a-b pick another row than a-b in some column over its
+ * first `part` (0..1] from q1 (or column per row, y-major)?  The decision points are the
+ * column centres at integer rows. */
 static bool line_piece_flips(const double a[2], const double b[2], const double q1[2],
-                             const double q2[2], int major, double snap)
+                             const double q2[2], int major, double part, double snap)
 {
     int minor = 1 - major;
     double dq = q2[major] - q1[major];
     if (dq == 0)
         return false;
-    double lo = fmin(q1[major], q2[major]), hi = fmax(q1[major], q2[major]);
+    double end = q1[major] + part * dq;
+    double lo = fmin(q1[major], end), hi = fmax(q1[major], end);
     for (double m = ceil(lo - 0.5) + 0.5; m <= hi; m += 1) {
         double y = q1[minor] + (m - q1[major]) / dq * (q2[minor] - q1[minor]);
         for (double k = floor(y) - 1; k <= y + 1; k += 1) {
@@ -664,6 +670,13 @@ static bool line_piece_flips(const double a[2], const double b[2], const double 
         }
     }
     return false;
+}
+
+/* The host's major axis of a segment (llvmpipe: x when |dx| >= |dy|); a piece of a nearly
+ * diagonal segment may have the other one, and other pixels. */
+static int line_major(const double a[2], const double b[2])
+{
+    return fabs(b[0] - a[0]) >= fabs(b[1] - a[1]) ? 0 : 1;
 }
 
 /* Where the line a-b (travelling `dir` along `major`) leaves the diamond of column centre
@@ -692,7 +705,7 @@ static void place_on_segment(const struct clip_window *w, const float *pa, const
         return;
     to_clip(w, pa, ca);
     to_clip(w, pb, cb);
-    int major = fabs(B[0] - A[0]) >= fabs(B[1] - A[1]) ? 0 : 1;
+    int major = line_major(A, B);
     double len = B[major] - A[major], dir = len > 0 ? 1 : -1, g = 1 / w->snap;
     if (fabs(len) < 1)
         return;
@@ -714,8 +727,11 @@ static void place_on_segment(const struct clip_window *w, const float *pa, const
             double v = u_at(w, ca, cb, major, t);
             if (!(v > prev_u && v < next_u) || !edge_window(w, pa, pb, v, P))
                 continue;
-            if (!line_piece_flips(A, B, prev, P, major, w->snap) &&
-                !line_piece_flips(A, B, P, N, major, w->snap)) {
+            /* The piece to the next point only on its half near this one: the next point
+             * is placed after, as this one with the piece behind it checked whole. */
+            if (line_major(prev, P) == major && line_major(P, N) == major &&
+                !line_piece_flips(A, B, prev, P, major, 1, w->snap) &&
+                !line_piece_flips(A, B, P, N, major, k + 1 < m ? 0.5 : 1, w->snap)) {
                 u[k] = v;
                 break;
             }
