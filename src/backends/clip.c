@@ -231,18 +231,17 @@ static bool needs_clipping(const struct cs_emu_plan *p, const struct cs_emu_vert
 }
 
 /* The host's answer (clip_probe.h) for a draw of these vertices, given this way.  A condition
- * that sends the draw down another path than plain arrays decides; none: the source's. */
+ * that sends the draw down another path than plain arrays decides, whatever the source; none:
+ * the source's. */
 static bool path_rule(const struct clip_ctx *x, const struct clip_path_rule *r,
                       const struct cs_emu_plan *p, unsigned source, const struct cs_emu_vertex *v,
                       size_t n, const struct host_state *hs)
 {
     if (!x->quads.known)
         return false;
-    switch (source) {
-    case CS_SOURCE_ELEMENTS: return r->elements;
-    case CS_SOURCE_LIST: return r->list;
-    default: break;
-    }
+    bool base = source == CS_SOURCE_ELEMENTS ? r->elements
+                : source == CS_SOURCE_LIST   ? r->list
+                                             : r->arrays;
     /* Measured on llvmpipe: flat shading with lighting and polygon stipple take the draw
      * module's path; so does a draw with a vertex outside the view volume; on softpipe also
      * polygon offset and two-sided lighting (quad strips).  (Not modelled: llvmpipe merging
@@ -256,9 +255,11 @@ static bool path_rule(const struct clip_ctx *x, const struct clip_path_rule *r,
         return r->offset;
     if (hs->host_two_side && r->two_side != r->arrays)
         return r->two_side;
-    if (r->arrays == r->arrays_clipped)
-        return r->arrays;
-    return needs_clipping(p, v, n) ? r->arrays_clipped : r->arrays;
+    /* Clipping sends a list's or an element draw down the pipeline too (a clipped quad strip
+     * from a display list: regress/clip-quad-strip-list-clipped, seed 6503). */
+    if (r->arrays_clipped != r->arrays && needs_clipping(p, v, n))
+        return r->arrays_clipped;
+    return base;
 }
 
 /* Would the host split along 0-2 the quads of a draw of these vertices, given this way? */
