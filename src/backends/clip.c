@@ -436,15 +436,16 @@ static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
 {
     const struct clip_build *b = &x->b;
     unsigned k3 = 3 * b->nunits;
+    /* EXT 3.8.10: "The q coordinate can be ignored since it merely scales the vector without
+     * affecting the direction." */
+    for (unsigned k = 0; k < b->nunits; k++)
+        cs_emu_texcoords(p, b->unit[k], g->v, g->n, x->dir + 3 * k, k3, 3);
+    if (wv)
+        for (unsigned u = 0; p->texgen_units >> u; u++)
+            if (p->texgen_units & (1u << u))
+                cs_emu_texcoords(p, u, g->v, g->n, wv[0].tex[u], sizeof *wv / sizeof(GLfloat), 4);
     for (size_t i = 0; i < g->n; i++) {
         float *d = x->dir + k3 * i;
-        for (unsigned k = 0; k < b->nunits; k++) {
-            GLfloat t[4];
-            cs_emu_texcoord(p, b->unit[k], &g->v[i], t);
-            /* EXT 3.8.10: "The q coordinate can be ignored since it merely scales the vector
-             * without affecting the direction." */
-            memcpy(d + 3 * k, t, 3 * sizeof *t);
-        }
         clip_sanitize(b->nunits, d);
         clip_classify(b->nunits, d, &x->cls[i]);
         uint32_t t = 0;
@@ -457,10 +458,6 @@ static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
             t |= (uint32_t)(f + 1) << (3 * k);
         }
         x->strict[i] = t;
-        if (wv)
-            for (unsigned u = 0; p->texgen_units >> u; u++)
-                if (p->texgen_units & (1u << u))
-                    cs_emu_texcoord(p, u, &g->v[i], wv[i].tex[u]);
     }
 }
 

@@ -7,12 +7,25 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
-/* |v| without overflow or underflow in the squares: the largest magnitude is factored out. */
-static double norm3(const double v[3])
+/* fmax(x, y) of two magnitudes, inline (libm's fmax is a call): a NaN argument gives the
+ * other one, as fmax does. */
+static inline double max_mag(double x, double y)
 {
-    double big = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+    return (x > y || y != y) ? x : y;
+}
+
+static inline double big3(const double v[3])
+{
+    return max_mag(fabs(v[0]), max_mag(fabs(v[1]), fabs(v[2])));
+}
+
+/* |v| without overflow or underflow in the squares: the largest magnitude is factored out. */
+static inline double norm3(const double v[3])
+{
+    double big = big3(v);
     if (!(big > 0) || isinf(big))
         return big;                                   /* 0, Inf, or NaN */
     double a = v[0] / big, b = v[1] / big, c = v[2] / big;
@@ -20,9 +33,9 @@ static double norm3(const double v[3])
 }
 
 /* v / |v| by the same scaling; returns 0 and leaves out = v when |v| is 0 or not finite. */
-static int normalize3(const double v[3], double out[3])
+static inline int normalize3(const double v[3], double out[3])
 {
-    double big = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+    double big = big3(v);
     if (!(big > 0) || !isfinite(big)) {
         memmove(out, v, 3 * sizeof v[0]);
         return 0;
@@ -33,6 +46,24 @@ static int normalize3(const double v[3], double out[3])
     out[1] = b / len;
     out[2] = c / len;
     return 1;
+}
+
+/* cs_mat4_transform_d and cs_mat3_transform_d's arithmetic (matrix.c), inline here for the
+ * per-vertex paths: the same products summed in the same order. */
+static inline void mat4_apply(const double m[16], const double v[4], double out[4])
+{
+    double r[4];
+    for (int i = 0; i < 4; i++)
+        r[i] = m[i] * v[0] + m[4 + i] * v[1] + m[8 + i] * v[2] + m[12 + i] * v[3];
+    memcpy(out, r, sizeof r);
+}
+
+static inline void mat3_apply(const double m[9], const double v[3], double out[3])
+{
+    double r[3];
+    for (int i = 0; i < 3; i++)
+        r[i] = m[i] * v[0] + m[3 + i] * v[1] + m[6 + i] * v[2];
+    memcpy(out, r, sizeof r);
 }
 
 void cs_normal_xform_init_d(struct cs_normal_xform *x, const double modelview[16],
@@ -51,10 +82,10 @@ void cs_normal_xform_init_d(struct cs_normal_xform *x, const double modelview[16
     }
 }
 
-void cs_normal_to_eye_d(const struct cs_normal_xform *x, const double n[3], double out[3])
+static inline void normal_to_eye(const struct cs_normal_xform *x, const double n[3], double out[3])
 {
     double e[3];
-    cs_mat3_transform_d(x->m, n, e);
+    mat3_apply(x->m, n, e);
     for (int i = 0; i < 3; i++)
         e[i] *= x->rescale;
     if (x->normalize)
@@ -62,7 +93,12 @@ void cs_normal_to_eye_d(const struct cs_normal_xform *x, const double n[3], doub
     memcpy(out, e, sizeof e);
 }
 
-void cs_eye_unit_vector_d(const double eye[4], double u[3])
+void cs_normal_to_eye_d(const struct cs_normal_xform *x, const double n[3], double out[3])
+{
+    normal_to_eye(x, n, out);
+}
+
+static inline void eye_unit_vector(const double eye[4], double u[3])
 {
     static const double toward_view[3] = { 0, 0, -1 };
     double v[3] = { eye[0], eye[1], eye[2] };
@@ -73,13 +109,23 @@ void cs_eye_unit_vector_d(const double eye[4], double u[3])
         memcpy(u, toward_view, sizeof toward_view);
 }
 
-void cs_texgen_reflection_d(const double u[3], const double n[3], double r[3])
+void cs_eye_unit_vector_d(const double eye[4], double u[3])
+{
+    eye_unit_vector(eye, u);
+}
+
+static inline void texgen_reflection(const double u[3], const double n[3], double r[3])
 {
     double nu = n[0] * u[0] + n[1] * u[1] + n[2] * u[2];
     double out[3];
     for (int i = 0; i < 3; i++)
         out[i] = u[i] - 2.0 * n[i] * nu;
     memcpy(r, out, sizeof out);
+}
+
+void cs_texgen_reflection_d(const double u[3], const double n[3], double r[3])
+{
+    texgen_reflection(u, n, r);
 }
 
 void cs_texgen_sphere_map_d(const double r[3], double *s, double *t)
@@ -120,8 +166,8 @@ static const double *reflection(struct texgen_cache *c, const struct cs_texgen_v
 {
     if (!c->have_r) {
         double u[3];
-        cs_eye_unit_vector_d(v->eye, u);
-        cs_texgen_reflection_d(u, v->normal, c->r);
+        eye_unit_vector(v->eye, u);
+        texgen_reflection(u, v->normal, c->r);
         c->have_r = 1;
     }
     return c->r;
@@ -152,14 +198,86 @@ static double generate(const struct cs_texgen_unit *unit, int coord,
     }
 }
 
-void cs_texgen_apply_d(const struct cs_texgen_unit *unit, const struct cs_texgen_vertex *v,
-                       const double current[4], double out[4])
+static inline void texgen_apply(const struct cs_texgen_unit *unit, const struct cs_texgen_vertex *v,
+                                const double current[4], double out[4])
 {
     struct texgen_cache cache = { 0 };
     double r[4];
     for (int c = 0; c < 4; c++)
         r[c] = (unit->enabled >> c & 1u) ? generate(unit, c, v, &cache, current[c]) : current[c];
     memcpy(out, r, sizeof r);
+}
+
+void cs_texgen_apply_d(const struct cs_texgen_unit *unit, const struct cs_texgen_vertex *v,
+                       const double current[4], double out[4])
+{
+    texgen_apply(unit, v, current, out);
+}
+
+/* ------------------------------------------------------------------------------------------ */
+/* Many vertices */
+
+enum { FROM_CURRENT, FROM_REFLECTION, FROM_NORMAL, FROM_ANY };
+
+/* Where coordinate c of every vertex comes from, and which inputs it needs (1: eye, 2: nf). */
+static int coord_source(const struct cs_texgen_unit *unit, int c, unsigned *needs)
+{
+    if (!(unit->enabled >> c & 1u))
+        return FROM_CURRENT;
+    switch (unit->mode[c]) {
+    case GL_OBJECT_LINEAR: return FROM_ANY;
+    case GL_EYE_LINEAR: *needs |= 1u; return FROM_ANY;
+    case GL_SPHERE_MAP: *needs |= 3u; return FROM_ANY;
+    case GL_REFLECTION_MAP: *needs |= 3u; return c < 3 ? FROM_REFLECTION : FROM_CURRENT;
+    case GL_NORMAL_MAP: *needs |= 2u; return c < 3 ? FROM_NORMAL : FROM_CURRENT;
+    default: return FROM_CURRENT;
+    }
+}
+
+void cs_texgen_batch_f(const struct cs_texgen_unit *unit, const double modelview[16],
+                       const struct cs_normal_xform *nx, const double *matrix, const float *obj,
+                       const float *normal, const float *current, size_t stride, size_t n,
+                       float *out, size_t out_stride, unsigned ncomp)
+{
+    unsigned needs = 0;
+    int src[4];
+    bool any = false, refl = false;
+    for (int c = 0; c < 4; c++) {
+        src[c] = coord_source(unit, c, &needs);
+        any |= src[c] == FROM_ANY;
+        refl |= src[c] == FROM_REFLECTION;
+    }
+    const char *po = (const char *)obj, *pn = (const char *)normal, *pc = (const char *)current;
+    char *pout = (char *)out;
+    for (size_t i = 0; i < n; i++, po += stride, pn += stride, pc += stride, pout += out_stride) {
+        const float *fo = (const float *)po, *fn = (const float *)pn, *fc = (const float *)pc;
+        struct cs_texgen_vertex v = { .obj = { fo[0], fo[1], fo[2], fo[3] } };
+        double cur[4] = { fc[0], fc[1], fc[2], fc[3] }, res[4];
+        if (needs & 1u)
+            mat4_apply(modelview, v.obj, v.eye);
+        if (needs & 2u) {
+            const double nn[3] = { fn[0], fn[1], fn[2] };
+            normal_to_eye(nx, nn, v.normal);
+        }
+        if (any) {
+            texgen_apply(unit, &v, cur, res);
+        } else {
+            double r[3] = { 0, 0, 0 };
+            if (refl) {
+                double u[3];
+                eye_unit_vector(v.eye, u);
+                texgen_reflection(u, v.normal, r);
+            }
+            for (int c = 0; c < 3; c++)
+                res[c] = src[c] == FROM_REFLECTION ? r[c] : src[c] == FROM_NORMAL ? v.normal[c] : cur[c];
+            res[3] = cur[3];              /* Q: never REFLECTION_MAP or NORMAL_MAP */
+        }
+        if (matrix)
+            mat4_apply(matrix, res, res);
+        float *fout = (float *)pout;
+        for (unsigned c = 0; c < ncomp && c < 4; c++)
+            fout[c] = (float)res[c];
+    }
 }
 
 /* The modes TEXTURE_GEN_MODE accepts, each with the coordinates it may be given to. */

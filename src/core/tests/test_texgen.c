@@ -222,6 +222,81 @@ static void test_finite(void)
     CHECK_INT(bad, 0);
 }
 
+/* cs_texgen_batch_f is the composition of the single-vertex functions, bit for bit: random
+ * model-views, texture matrices, modes, vertices (special values included), every stride. */
+static float batch_value(struct rng *r)
+{
+    switch (rng_below(r, 8)) {
+    case 0: return 0.0f;
+    case 1: return -0.0f;
+    case 2: return rng_float_bits(r);                 /* any exponent, Inf, NaN */
+    default: return (float)(4 * rng_unit(r) - 2);
+    }
+}
+
+static void batch_reference(const struct cs_texgen_unit *u, const double mv[16],
+                            const struct cs_normal_xform *x, const double *m, const float *v,
+                            float out[4])
+{
+    struct cs_texgen_vertex tv = { .obj = { v[0], v[1], v[2], v[3] } };
+    const double n[3] = { v[4], v[5], v[6] };
+    const double cur[4] = { v[7], v[8], v[9], v[10] };
+    double res[4];
+    cs_mat4_transform_d(mv, tv.obj, tv.eye);
+    cs_normal_to_eye_d(x, n, tv.normal);
+    cs_texgen_apply_d(u, &tv, cur, res);
+    if (m)
+        cs_mat4_transform_d(m, res, res);
+    for (int k = 0; k < 4; k++)
+        out[k] = (float)res[k];
+}
+
+static void test_batch(void)
+{
+    struct rng r = { 2024 };
+    static const unsigned modes[] = { GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP,
+                                      GL_REFLECTION_MAP, GL_NORMAL_MAP };
+    enum { N = 64, STRIDE = 12 };                   /* obj 4, normal 3, current 4, pad 1 */
+    long diff = 0;
+    for (int iter = 0; iter < 4000; iter++) {
+        double mv[16], tm[16];
+        for (int k = 0; k < 16; k++) {
+            mv[k] = rng_below(&r, 4) ? 4 * rng_unit(&r) - 2 : 0;
+            tm[k] = rng_below(&r, 3) ? 4 * rng_unit(&r) - 2 : (k % 5 == 0);
+        }
+        struct cs_normal_xform x;
+        cs_normal_xform_init_d(&x, mv, rng_below(&r, 2), rng_below(&r, 2));
+        struct cs_texgen_unit u;
+        memset(&u, 0, sizeof u);
+        u.enabled = (unsigned)rng_below(&r, 16);
+        /* Half of the units are all REFLECTION_MAP or all NORMAL_MAP (the fast paths). */
+        unsigned one = rng_below(&r, 2) ? modes[3 + rng_below(&r, 2)] : 0;
+        for (int c = 0; c < 4; c++) {
+            u.mode[c] = one ? one : modes[rng_below(&r, 5)];
+            for (int k = 0; k < 4; k++) {
+                u.object_plane[c][k] = 4 * rng_unit(&r) - 2;
+                u.eye_plane[c][k] = 4 * rng_unit(&r) - 2;
+            }
+        }
+        float in[N * STRIDE], out[N * 4], ref[4];
+        for (int k = 0; k < N * STRIDE; k++)
+            in[k] = batch_value(&r);
+        const double *m = rng_below(&r, 2) ? tm : NULL;
+        unsigned ncomp = 3 + (unsigned)rng_below(&r, 2);
+        memset(out, 0, sizeof out);
+        cs_texgen_batch_f(&u, mv, &x, m, in, in + 4, in + 7, STRIDE * sizeof(float), N, out,
+                          4 * sizeof(float), ncomp);
+        for (int i = 0; i < N; i++) {
+            batch_reference(&u, mv, &x, m, in + i * STRIDE, ref);
+            for (unsigned k = 0; k < ncomp; k++)
+                diff += memcmp(&out[4 * i + k], &ref[k], sizeof ref[k]) != 0 &&
+                        !(isnan(out[4 * i + k]) && isnan(ref[k]));
+            diff += ncomp < 4 && out[4 * i + 3] != 0;   /* not written */
+        }
+    }
+    CHECK_INT(diff, 0);
+}
+
 static void test_validation(void)
 {
     /* coord x mode for pname TEXTURE_GEN_MODE: 0 = accepted. */
@@ -261,6 +336,7 @@ int main(void)
     test_planes();
     test_apply();
     test_finite();
+    test_batch();
     test_validation();
     return check_done("test_texgen");
 }
