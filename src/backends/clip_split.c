@@ -21,9 +21,14 @@ struct face_hs {
     bool strict;
 };
 
-static struct plane planes[CLIP_UNIT_PLANES];
+/* Plane p: pair p / 2 of (x,y), (x,z), (y,z), sb = -1 for even p, +1 for odd (plane_index). */
+static const struct plane planes[CLIP_UNIT_PLANES] = {
+    { 0, 1, -1 }, { 0, 1, 1 }, { 0, 2, -1 }, { 0, 2, 1 }, { 1, 2, -1 }, { 1, 2, 1 },
+};
 static struct face_hs face_hs[CS_FACE_COUNT][4];
 static unsigned need_pos[CS_FACE_COUNT], need_neg[CS_FACE_COUNT];   /* strict containment */
+/* clip_strict_face by table: index pos | neg << 6 of one unit's six planes. */
+static signed char strict_face[1u << (2 * CLIP_UNIT_PLANES)];
 
 /* Plane index of n = e_a +- e_b: pairs (x,y), (x,z), (y,z), each with sb = -1 then +1. */
 static int plane_index(int lo, int hi, int sb)
@@ -34,12 +39,6 @@ static int plane_index(int lo, int hi, int sb)
 
 __attribute__((constructor)) static void clip_split_tables(void)
 {
-    for (int p = 0; p < CLIP_UNIT_PLANES; p++) {
-        int pair = p / 2;
-        planes[p].a = pair == 2 ? 1 : 0;
-        planes[p].b = pair == 0 ? 1 : 2;
-        planes[p].sb = (p & 1) ? 1 : -1;
-    }
     for (int f = 0; f < CS_FACE_COUNT; f++) {
         struct cs_halfspace hs[4];
         cs_cube_face_halfspaces(f, hs);
@@ -60,6 +59,15 @@ __attribute__((constructor)) static void clip_split_tables(void)
             else
                 need_neg[f] |= 1u << h->plane;
         }
+    }
+    for (unsigned k = 0; k < sizeof strict_face; k++) {
+        unsigned p = k & 63u, q = k >> 6;
+        strict_face[k] = -1;
+        for (int f = 0; f < CS_FACE_COUNT; f++)
+            if ((p & need_pos[f]) == need_pos[f] && (q & need_neg[f]) == need_neg[f]) {
+                strict_face[k] = (signed char)f;
+                break;
+            }
     }
 }
 
@@ -85,14 +93,18 @@ void clip_classify(unsigned nunits, const float *dir, struct clip_vclass *c)
     uint64_t pos = 0, neg = 0;
     for (unsigned u = 0; u < nunits; u++) {
         const float *d = dir + 3 * u;
-        int32_t k[3] = { fkey(d[0]), fkey(d[1]), fkey(d[2]) };
+        int32_t x = fkey(d[0]), y = fkey(d[1]), z = fkey(d[2]);
+        /* Plane p: d[a] + sb d[b] > 0  <=>  d[a] > -sb d[b], compared exactly (integer keys),
+         * for planes[] = (x,y,-1) (x,y,+1) (x,z,-1) (x,z,+1) (y,z,-1) (y,z,+1). */
         unsigned pu = 0, nu = 0;
-        for (int p = 0; p < CLIP_UNIT_PLANES; p++) {
-            /* d[a] + sb d[b] > 0  <=>  d[a] > -sb d[b], compared exactly (integer keys). */
-            int32_t l = k[planes[p].a], r = planes[p].sb > 0 ? -k[planes[p].b] : k[planes[p].b];
-            pu |= (unsigned)(l > r) << p;
-            nu |= (unsigned)(l < r) << p;
-        }
+#define SIDE(p, l, r) (pu |= (unsigned)((l) > (r)) << (p), nu |= (unsigned)((l) < (r)) << (p))
+        SIDE(0, x, y);
+        SIDE(1, x, -y);
+        SIDE(2, x, z);
+        SIDE(3, x, -z);
+        SIDE(4, y, z);
+        SIDE(5, y, -z);
+#undef SIDE
         pos |= (uint64_t)pu << (CLIP_UNIT_PLANES * u);
         neg |= (uint64_t)nu << (CLIP_UNIT_PLANES * u);
     }
@@ -104,10 +116,7 @@ int clip_strict_face(const struct clip_vclass *c, unsigned unit)
 {
     unsigned p = (unsigned)(c->pos >> (CLIP_UNIT_PLANES * unit)) & 63u;
     unsigned q = (unsigned)(c->neg >> (CLIP_UNIT_PLANES * unit)) & 63u;
-    for (int f = 0; f < CS_FACE_COUNT; f++)
-        if ((p & need_pos[f]) == need_pos[f] && (q & need_neg[f]) == need_neg[f])
-            return f;
-    return -1;
+    return strict_face[p | q << 6];
 }
 
 /* The first face whose half-spaces contain a point with these signs of the six planes, or -1

@@ -415,11 +415,55 @@ static void check_segment(unsigned nunits, struct rng *r)
     }
 }
 
+/* A vertex's classes: a side of each of the six planes d[a] +- d[b] exactly where that value is
+ * not zero, and the strict face exactly when core's four half-spaces of that face all hold
+ * strictly (ties, signed zeros, one-ulp perturbations and extreme magnitudes included). */
+static void check_classify(struct rng *r)
+{
+    for (int it = 0; it < 200000; it++) {
+        unsigned nunits = 1 + (unsigned)rng_below(r, 3);
+        float d[NDIR];
+        int family = rng_below(r, 4);
+        for (unsigned k = 0; k < 3 * nunits; k++)
+            d[k] = gen_component(r, family);
+        struct clip_vclass c;
+        clip_classify(nunits, d, &c);
+        for (unsigned u = 0; u < nunits; u++) {
+            const float *x = d + 3 * u;
+            int nonzero = 0;
+            for (int a = 0; a < 3; a++)
+                for (int b = a + 1; b < 3; b++)
+                    for (int sb = -1; sb <= 1; sb += 2)
+                        nonzero += (double)x[a] + sb * (double)x[b] != 0;
+            unsigned bits = (unsigned)((c.pos | c.neg) >> (CLIP_UNIT_PLANES * u)) & 63u;
+            unsigned both = (unsigned)((c.pos & c.neg) >> (CLIP_UNIT_PLANES * u)) & 63u;
+            CHECK(__builtin_popcount(bits) == nonzero && both == 0,
+                  "classes of (%a, %a, %a): %d sides for %d nonzero planes", x[0], x[1], x[2],
+                  __builtin_popcount(bits), nonzero);
+            int strict = -1;
+            for (int f = 0; f < CS_FACE_COUNT && strict < 0; f++) {
+                struct cs_halfspace hs[4];
+                cs_cube_face_halfspaces(f, hs);
+                const double dd[3] = { x[0], x[1], x[2] };
+                bool in = true;
+                for (int k = 0; k < 4; k++)
+                    in &= cs_halfspace_eval_d(&hs[k], dd) > 0;
+                if (in)
+                    strict = f;
+            }
+            CHECK(clip_strict_face(&c, u) == strict, "strict face of (%a, %a, %a): %d, expected %d",
+                  x[0], x[1], x[2], clip_strict_face(&c, u), strict);
+        }
+    }
+}
+
 int main(int argc, char **argv)
 {
     long count = argc > 1 ? atol(argv[1]) : 20000;
     struct rng r = { 0x5eed0c11bull };
     struct clip_split s1 = { 0 }, s2 = { 0 };
+    struct rng rc = { 0xc1a551f1ull };
+    check_classify(&rc);
     long split = 0, pieces = 0;
     for (long i = 0; i < count; i++) {
         unsigned nunits = 1 + (i % 7 == 3) + (i % 13 == 5);
