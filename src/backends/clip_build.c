@@ -36,7 +36,19 @@ void clip_face_coords(int face, const double d[3], bool centre, GLfloat out[4])
 #define CLIP_TIE_BIAS (1.0 / 131072.0)
 #define CLIP_TIE_ZERO (1.0 / 1048576.0)
 
-void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfloat out[4])
+/* The sc (tc) axes of row s' (t') of a face's matrix: in that row, not in q'.  Bit j: axis j. */
+static void tie_axes(const double m[16], unsigned char tie[2])
+{
+    for (int row = 0; row < 2; row++) {
+        tie[row] = 0;
+        for (int j = 0; j < 3; j++)
+            if (m[4 * j + row] != 0 && m[4 * j + 3] == 0)
+                tie[row] |= (unsigned char)(1u << j);
+    }
+}
+
+static inline void face_coords(const double m[16], const unsigned char tie[2], const double d[3],
+                               bool centre, GLfloat out[4])
 {
     if (centre) {
         out[0] = out[1] = 0.5f;
@@ -47,13 +59,20 @@ void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfl
     double q = m[3] * d[0] + m[7] * d[1] + m[11] * d[2];
     for (int row = 0; row < 2; row++) {
         double v = m[row] * d[0] + m[4 + row] * d[1] + m[8 + row] * d[2];
-        for (int j = 0; j < 3; j++)             /* the sc (tc) axis: in this row, not in q' */
-            if (m[4 * j + row] != 0 && m[4 * j + 3] == 0 && fabs(d[j]) <= CLIP_TIE_ZERO * fabs(q))
+        for (unsigned j = 0; tie[row] >> j; j++)
+            if ((tie[row] >> j & 1u) && fabs(d[j]) <= CLIP_TIE_ZERO * fabs(q))
                 v += CLIP_TIE_BIAS * q;
         out[row] = (GLfloat)v;
     }
     out[2] = 0;
     out[3] = (GLfloat)q;
+}
+
+void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfloat out[4])
+{
+    unsigned char tie[2];
+    tie_axes(m, tie);
+    face_coords(m, tie, d, centre, out);
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -115,8 +134,10 @@ static struct clip_run *get_run(struct clip_build *b, int kind, GLenum mode, con
     r->mode = mode;
     memset(r->face, 0, sizeof r->face);
     memcpy(r->face, face, b->nunits);
-    for (unsigned k = 0; k < b->nunits; k++)
+    for (unsigned k = 0; k < b->nunits; k++) {
         cs_cube_face_projective_matrix_d(face[k], r->proj[k]);
+        tie_axes(r->proj[k], r->tie[k]);
+    }
     r->n = 0;
     b->any_cpu |= kind == CLIP_CPU;
     return b->last = r;
@@ -151,6 +172,21 @@ static bool all_zero(const struct clip_build *b, const struct clip_draw *d, cons
     return true;
 }
 
+/* Original vertex i into *o, with run r's face coordinates. */
+static void put_orig(const struct clip_build *b, const struct clip_draw *d,
+                     const struct clip_run *r, struct cs_emu_vertex *o, size_t i,
+                     const bool *centre, int edge)
+{
+    *o = d->v[i];
+    const float *x = vdir(b, d, i);
+    for (unsigned k = 0; k < b->nunits; k++, x += 3) {
+        double dd[3] = { x[0], x[1], x[2] };
+        face_coords(r->proj[k], r->tie[k], dd, centre[k], o->tex[b->unit[k]]);
+    }
+    if (edge >= 0)
+        o->edge = (GLfloat)edge;
+}
+
 /* Emit original vertex i into run r, with r's face coordinates. */
 static bool push_orig(struct clip_build *b, const struct clip_draw *d, struct clip_run *r,
                       size_t i, const bool *centre, int edge)
@@ -158,14 +194,7 @@ static bool push_orig(struct clip_build *b, const struct clip_draw *d, struct cl
     struct cs_emu_vertex *o = run_push(r, false);
     if (!o)
         return false;
-    *o = d->v[i];
-    for (unsigned k = 0; k < b->nunits; k++) {
-        const float *x = vdir(b, d, i) + 3 * k;
-        double dd[3] = { x[0], x[1], x[2] };
-        clip_face_coords_m(r->proj[k], dd, centre[k], o->tex[b->unit[k]]);
-    }
-    if (edge >= 0)
-        o->edge = (GLfloat)edge;
+    put_orig(b, d, r, o, i, centre, edge);
     return true;
 }
 
@@ -203,7 +232,7 @@ static void gen_vertex(const struct clip_build *b, const struct clip_draw *d,
                                vdir(b, d, tri[2]) + 3 * k };
         double dd[3];
         clip_recipe_apply_d(rc, ds, 3, dd);
-        clip_face_coords_m(r->proj[k], dd, centre[k], o->tex[b->unit[k]]);
+        face_coords(r->proj[k], r->tie[k], dd, centre[k], o->tex[b->unit[k]]);
     }
     for (int side = 0; side < 1 + (back != NULL); side++) {
         const struct clip_lit *lit = side ? d->lit_back : d->lit_front;
@@ -677,11 +706,10 @@ static bool whole(struct walk *w, GLenum mode, size_t first, size_t count, bool 
         }
     }
     struct clip_run *r = get_run(b, CLIP_HOST, mode, face);
-    if (!r)
+    if (!r || !grow((void **)&r->v, &r->cap, r->n + count, sizeof *r->v))
         return false;
     for (size_t i = first; i < first + count; i++)
-        if (!push_orig(b, d, r, i, centre, -1))
-            return false;
+        put_orig(b, d, r, &r->v[r->n++], i, centre, -1);
     return true;
 }
 

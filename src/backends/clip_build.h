@@ -35,6 +35,7 @@ struct clip_run {
     struct cs_emu_vertex *back;       /* CPU runs under two-sided lighting: back colours */
     size_t n, cap, cap_back;
     double proj[CLIP_MAX_UNITS][16];  /* per unit: the face's projective matrix (src/core) */
+    unsigned char tie[CLIP_MAX_UNITS][2];   /* per unit and row s', t': clip_tie_axes */
 };
 
 /** Lit colours of one vertex: primary rgba, secondary rgb. */
