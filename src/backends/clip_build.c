@@ -394,9 +394,23 @@ static bool sliver_holds_centre(const double a[2], const double b[2], const doub
     bool xmajor = fabs(fx) >= fabs(fy);
     int major = xmajor ? 0 : 1;
     double lo = fmin(q1[major], q2[major]), hi = fmax(q1[major], q2[major]);
+    /* A quick reject per column: where both lines pass farther than `clear` from every pixel
+     * centre of the column, on the same side of all of them, no centre is between them or on
+     * either, and the exact test below would find none.  Only when both lines go the same way
+     * along the major axis (then "the same side" has the same sign for both). */
+    const double clear = 1.0 / 1024;
+    double ab_major = b[major] - a[major], ab_minor = b[1 - major] - a[1 - major];
+    double f_major = xmajor ? fx : fy;
+    bool quick = ab_major != 0 && (ab_major > 0) == (f_major > 0);
     for (double m = ceil(lo - 0.5) + 0.5; m <= hi; m += 1) {
         double t = (m - q1[major]) / (xmajor ? fx : fy);
         double minor = q1[1 - major] + t * (xmajor ? fy : fx);
+        if (quick) {
+            double on_ab = a[1 - major] + (m - a[major]) / ab_major * ab_minor;
+            double y0 = fmin(minor, on_ab) - clear, y1 = fmax(minor, on_ab) + clear;
+            if (floor(y1 - 0.5) < ceil(y0 - 0.5))
+                continue;                 /* no k + 1/2 in [y0, y1] */
+        }
         for (double cm = floor(minor - 0.5) - 0.5; cm <= minor + 1.5; cm += 1) {
             double cx = xmajor ? m : cm, cy = xmajor ? cm : m;
             if ((fabs(cx - a[0]) < margin && fabs(cy - a[1]) < margin) ||
