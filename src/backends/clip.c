@@ -37,12 +37,14 @@
 #include "cs_core.h"
 
 #include <GL/glext.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 struct clip_ctx {
     struct clip_build b;
     float *dir;
+    float *win;                    /* n * 2: normalized device x, y (facing) */
     struct clip_vclass *cls;
     uint32_t *strict;
     struct cs_emu_vertex *tri;     /* quads runs re-split as triangles */
@@ -79,6 +81,7 @@ static bool reserve(struct clip_ctx *x, size_t n, unsigned nunits)
         return false;                                                                      \
     x->field = p;
     RE(dir, 3 * CLIP_MAX_UNITS * sizeof(float));
+    RE(win, 2 * sizeof(float));
     RE(cls, sizeof(struct clip_vclass));
     RE(strict, sizeof(uint32_t));
     RE(wv, sizeof(struct cs_emu_vertex));
@@ -100,6 +103,7 @@ struct host_state {
     bool stipple;                 /* POLYGON_STIPPLE */
     bool cull;
     GLint cull_mode;
+    bool front_ccw;               /* FRONT_FACE is CCW */
     unsigned sphere_units;        /* host units with SPHERE_MAP texgen on S or T */
     unsigned sphere_coords[CS_EMU_UNITS];
 };
@@ -191,6 +195,9 @@ static void read_host_state(struct cs_context *c, const struct cs_emu_plan *p,
     hs->stipple = h->glIsEnabled(GL_POLYGON_STIPPLE);
     hs->cull = h->glIsEnabled(GL_CULL_FACE);
     h->glGetIntegerv(GL_CULL_FACE_MODE, &hs->cull_mode);
+    GLint front = GL_CCW;
+    h->glGetIntegerv(GL_FRONT_FACE, &front);
+    hs->front_ccw = front == GL_CCW;
     find_sphere_units(c, p, hs);
 }
 
@@ -412,10 +419,12 @@ static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct c
         for (size_t i = 0; i < b->nrun; i++)
             emit_run(&e, &b->run[i]);
     } else {
-        for (int kind = CLIP_HOST; kind <= CLIP_CPU; kind++)
-            for (size_t i = 0; i < b->nrun; i++)
-                if (b->run[i].kind == kind)
-                    emit_run(&e, &b->run[i]);
+        /* What faces the viewer first (clip_draw::win), then the rest. */
+        for (int f = 1; f >= 0; f--)
+            for (int kind = CLIP_HOST; kind <= CLIP_CPU; kind++)
+                for (size_t i = 0; i < b->nrun; i++)
+                    if (b->run[i].kind == kind && b->run[i].facing == f)
+                        emit_run(&e, &b->run[i]);
     }
     cpu_state(&e, false);
     cs_emu_host_end(c, p);
@@ -505,7 +514,7 @@ static void cache_key(struct clip_cache_key *k, const struct cs_emu_plan *p,
     k->n = g->n;
     memcpy(&k->plan, p, sizeof *p);
     const bool f[] = { b->ordered, b->flat, b->edge_flags, b->point_mode, b->cpu_is_host,
-                       quads02, hs->cpu_lighting };
+                       quads02, hs->cpu_lighting, hs->front_ccw };
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
         k->flags[i] = f[i];
     k->sphere_units = hs->sphere_units;
@@ -535,6 +544,35 @@ static void window_of(const struct cs_emu_plan *p, struct clip_window *w)
     w->snap = 256;
 }
 
+static bool polygon_mode(GLenum mode)
+{
+    return mode == GL_TRIANGLES || mode == GL_TRIANGLE_STRIP || mode == GL_TRIANGLE_FAN ||
+           mode == GL_QUADS || mode == GL_QUAD_STRIP || mode == GL_POLYGON;
+}
+
+/* Normalized device x, y of every vertex (NaN behind the eye), for the primitives' facing:
+ * only the order of the runs depends on it, so float is enough. */
+static void device_xy(const struct clip_window *w, const struct cs_emu_vertex *v, size_t n,
+                      float *out)
+{
+    float m[16];
+    for (int i = 0; i < 16; i++)
+        m[i] = (float)w->mvp[i];
+    for (size_t i = 0; i < n; i++, out += 2) {
+        const GLfloat *o = v[i].pos;
+        float c[3];
+        for (int r = 0; r < 2; r++)
+            c[r] = m[r] * o[0] + m[4 + r] * o[1] + m[8 + r] * o[2] + m[12 + r] * o[3];
+        c[2] = m[3] * o[0] + m[7] * o[1] + m[11] * o[2] + m[15] * o[3];
+        if (c[2] > 0) {
+            out[0] = c[0] / c[2];
+            out[1] = c[1] / c[2];
+        } else {
+            out[0] = out[1] = NAN;
+        }
+    }
+}
+
 /* Coordinates, classes, CPU colours and the runs of a draw not in the cache.  Returns whether
  * lighting was done here (the runs then depend on it). */
 static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
@@ -554,6 +592,11 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     struct clip_window win;
     window_of(p, &win);
     d.window = &win;
+    if (!b->ordered && polygon_mode(g->mode)) {
+        device_xy(&win, g->v, g->n, x->win);
+        d.win = x->win;
+        d.front_ccw = hs->front_ccw;
+    }
     bool lit = false;
     if (b->nunits && (hs->cpu_lighting || hs->sphere_units)) {
         memset(x->mark, 0, g->n);
@@ -631,6 +674,7 @@ static void clip_detach_ctx(struct cs_context *c)
         return;
     clip_build_free(&x->b);
     free(x->dir);
+    free(x->win);
     clip_emitter_free(&x->emitter);
     clip_cache_free(&x->cache);
     free(x->cls);

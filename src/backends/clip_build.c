@@ -112,11 +112,13 @@ static struct clip_run *get_run(struct clip_build *b, int kind, GLenum mode, con
     if (b->cpu_is_host)
         kind = CLIP_HOST;                 /* nothing of ours to set: one draw per face */
     struct clip_run *last = b->last;
-    if (last && last->kind == kind && last->mode == mode && memcmp(last->face, face, b->nunits) == 0)
+    if (last && last->kind == kind && last->mode == mode && last->facing == b->facing &&
+        memcmp(last->face, face, b->nunits) == 0)
         return last;
     for (size_t i = b->nrun; i-- > 0;) {
         struct clip_run *r = &b->run[i];
-        if (r->kind == kind && r->mode == mode && memcmp(r->face, face, b->nunits) == 0)
+        if (r->kind == kind && r->mode == mode && r->facing == b->facing &&
+            memcmp(r->face, face, b->nunits) == 0)
             return b->last = r;
         if (b->ordered)
             break;
@@ -131,6 +133,7 @@ static struct clip_run *get_run(struct clip_build *b, int kind, GLenum mode, con
     b->run = b->pool;
     struct clip_run *r = &b->run[b->nrun++];
     r->kind = (unsigned char)kind;
+    r->facing = b->facing;
     r->mode = mode;
     memset(r->face, 0, sizeof r->face);
     memcpy(r->face, face, b->nunits);
@@ -141,6 +144,19 @@ static struct clip_run *get_run(struct clip_build *b, int kind, GLenum mode, con
     r->n = 0;
     b->any_cpu |= kind == CLIP_CPU;
     return b->last = r;
+}
+
+/* Does triangle a, b, c face the viewer (clip_draw::win)?  Unknown (no window positions, a
+ * vertex behind the eye) counts as facing. */
+static unsigned char facing(const struct clip_draw *d, size_t a, size_t b, size_t c)
+{
+    if (!d->win)
+        return 1;
+    const float *p = d->win + 2 * a, *q = d->win + 2 * b, *r = d->win + 2 * c;
+    float area = (q[0] - p[0]) * (r[1] - p[1]) - (r[0] - p[0]) * (q[1] - p[1]);
+    if (area != area)
+        return 1;
+    return (area > 0) == d->front_ccw;
 }
 
 static struct cs_emu_vertex *run_push(struct clip_run *r, bool back)
@@ -675,6 +691,7 @@ static bool tri_p(struct walk *w, size_t a, size_t b, size_t c, unsigned char ea
         return true;
     }
     unsigned char e[3] = { ea, eb, ec };
+    w->b->facing = facing(w->d, a, b, c);
     return emit_triangle(w->b, w->d, t, e, prov);
 }
 
@@ -695,6 +712,7 @@ static bool seg(struct walk *w, size_t a, size_t b)
         }
         return true;
     }
+    w->b->facing = 1;
     return emit_segment(w->b, w->d, a, b);
 }
 
@@ -719,6 +737,7 @@ static bool whole(struct walk *w, GLenum mode, size_t first, size_t count, bool 
             centre[k] = all_zero(b, d, idx, 1, k);
         }
     }
+    b->facing = count >= 3 ? facing(d, first, first + 1, first + 2) : 1;
     struct clip_run *r = get_run(b, CLIP_HOST, mode, face);
     if (!r || !grow((void **)&r->v, &r->cap, r->n + count, sizeof *r->v))
         return false;
@@ -739,6 +758,7 @@ static bool walk_independent(struct walk *w)
     size_t n = d->n;
     switch (d->mode) {
     case GL_POINTS:
+        w->b->facing = 1;
         for (size_t i = 0; i < n; i++)
             if (!w->mark && !emit_point(w->b, d, i))
                 return false;
@@ -871,6 +891,7 @@ bool clip_build_run(struct clip_build *b, const struct clip_draw *d)
     b->run = b->pool;
     b->any_cpu = false;
     b->last = NULL;
+    b->facing = 1;
     struct walk w = { b, d, NULL, 0 };
     return walk(&w);
 }

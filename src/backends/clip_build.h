@@ -29,6 +29,7 @@ enum clip_kind { CLIP_HOST, CLIP_CPU };
 
 struct clip_run {
     unsigned char kind;               /* enum clip_kind */
+    unsigned char facing;             /* 1: its primitives face the viewer (clip_draw::win) */
     GLenum mode;
     signed char face[CLIP_MAX_UNITS];
     struct cs_emu_vertex *v;          /* the vertices to emit (front colours) */
@@ -53,6 +54,7 @@ struct clip_build {
     bool edge_flags;                  /* a polygon mode is not FILL: compute edge flags */
     bool point_mode;                  /* both polygon modes are POINT */
     bool cpu_is_host;                 /* CPU runs need no state of their own: merge them */
+    unsigned char facing;             /* internal: of the primitive being built */
     /* Results of clip_build_run, valid until the next call. */
     struct clip_run *run;
     size_t nrun;
@@ -87,6 +89,12 @@ struct clip_draw {
      * generated on a triangle's own edges where the host's snapping of window coordinates
      * cannot change which pixel centres the edge covers (clip_build.c, place_edge_points). */
     const struct clip_window *window;
+    /* Optional (NULL: every run faces the viewer): per vertex its normalized device x, y (NaN
+     * when w <= 0), and whether counter-clockwise is the front (FRONT_FACE CCW).  Unordered
+     * draws keep the primitives that face the viewer apart from the others, so that they can
+     * be drawn first: what they hide then fails the depth test before it is shaded. */
+    const float *win;
+    bool front_ccw;
 };
 
 /** Object to window coordinates as the host computes them: clip = mvp * obj (column-major),
