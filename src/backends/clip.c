@@ -391,7 +391,9 @@ static void emit_run(struct emit *e, const struct clip_run *r)
     else if (r->mode == GL_QUADS)
         emit_quads(e, r);
     else
-        clip_emit(e->c, &e->x->emitter, r->mode, r->v, r->n, r->kind == CLIP_CPU ? e->cpu_attrs : e->attrs);
+        clip_emit_multi(e->c, &e->x->emitter, r->mode, r->v, r->n,
+                        r->kind == CLIP_CPU ? e->cpu_attrs : e->attrs, r->nstrip ? r->first : NULL,
+                        r->count, r->nstrip ? r->nstrip : 1);
 }
 
 static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,

@@ -98,6 +98,8 @@ void clip_build_free(struct clip_build *b)
     for (size_t i = 0; i < b->npool; i++) {
         free(b->pool[i].v);
         free(b->pool[i].back);
+        free(b->pool[i].first);
+        free(b->pool[i].count);
     }
     free(b->pool);
     free(b->gen);
@@ -142,6 +144,7 @@ static struct clip_run *get_run(struct clip_build *b, int kind, GLenum mode, con
         tie_axes(r->proj[k], r->tie[k]);
     }
     r->n = 0;
+    r->nstrip = 0;
     b->any_cpu |= kind == CLIP_CPU;
     return b->last = r;
 }
@@ -810,6 +813,99 @@ static bool degenerate(const struct walk *w, size_t i)
            !memcmp(v[i].pos, v[i + 2].pos, sizeof v->pos);
 }
 
+/* Strip triangle i in the host's order: (i, i+1, i+2), odd i (i+1, i, i+2). */
+static bool strip_tri(struct walk *w, size_t i)
+{
+    return i & 1 ? tri(w, i + 1, i, i + 2, 1, 1, 1) : tri(w, i, i + 1, i + 2, 1, 1, 1);
+}
+
+static bool walk_strip_mark(struct walk *w)
+{
+    for (size_t i = 0; i + 2 < w->d->n; i++)
+        if (!degenerate(w, i) && !strip_tri(w, i))
+            return false;
+    return true;
+}
+
+/* What a strip triangle that needs no split is drawn with: its faces, facing and zero
+ * directions (emit_triangle's choices); false if it needs the split. */
+struct strip_key {
+    signed char face[CLIP_MAX_UNITS];
+    bool centre[CLIP_MAX_UNITS];
+    unsigned char facing;
+};
+
+static bool strip_whole(struct walk *w, size_t i, struct strip_key *k)
+{
+    struct clip_build *b = w->b;
+    const struct clip_draw *d = w->d;
+    size_t t[3] = { i & 1 ? i + 1 : i, i & 1 ? i : i + 1, i + 2 };
+    memset(k, 0, sizeof *k);
+    if (degenerate(w, i) || !uniform_tri(b, d, t, k->face))
+        return false;
+    for (unsigned u = 0; u < b->nunits; u++) {
+        if (k->face[u] < 0)
+            k->face[u] = (signed char)cs_cube_select_f(vdir(b, d, t[0]) + 3 * u, NULL, NULL);
+        k->centre[u] = all_zero(b, d, t, 3, u);
+    }
+    k->facing = facing(d, t[0], t[1], t[2]);
+    return true;
+}
+
+/* Strip vertices first .. first + count - 1 (first even) as one strip of a HOST run. */
+static bool emit_substrip(struct walk *w, size_t first, size_t count, const struct strip_key *k)
+{
+    struct clip_build *b = w->b;
+    b->facing = k->facing;
+    struct clip_run *r = get_run(b, CLIP_HOST, GL_TRIANGLE_STRIP, k->face);
+    size_t need = r && r->n && !r->nstrip ? 2 : 1;    /* a whole strip there already */
+    if (!r || !grow((void **)&r->v, &r->cap, r->n + count, sizeof *r->v))
+        return false;
+    if (r->nstrip + need > r->cap_strip) {
+        size_t cap = r->cap_strip, cap2 = r->cap_strip;
+        if (!grow((void **)&r->first, &cap, r->nstrip + need, sizeof *r->first) ||
+            !grow((void **)&r->count, &cap2, r->nstrip + need, sizeof *r->count))
+            return false;
+        r->cap_strip = cap;               /* both grow alike from the same capacity */
+    }
+    if (need == 2) {
+        r->first[0] = 0;
+        r->count[r->nstrip++] = (GLsizei)r->n;
+    }
+    r->first[r->nstrip] = (GLint)r->n;
+    r->count[r->nstrip++] = (GLsizei)count;
+    for (size_t i = first; i < first + count; i++)
+        put_orig(b, w->d, r, &r->v[r->n++], i, k->centre, -1);
+    return true;
+}
+
+/* A strip that needs some splitting: each maximal sequence of consecutive triangles with the
+ * same strip_key goes as a sub-strip from its first even vertex on (an odd first triangle and
+ * a lone triangle as triangles, as the others). */
+static bool walk_strip(struct walk *w)
+{
+    size_t n = w->d->n;
+    for (size_t i = 0; i + 2 < n;) {
+        struct strip_key k, k2;
+        if (!strip_whole(w, i, &k)) {
+            if (!degenerate(w, i) && !strip_tri(w, i))
+                return false;
+            i++;
+            continue;
+        }
+        size_t j = i + 1;
+        while (j + 2 < n && strip_whole(w, j, &k2) && memcmp(&k, &k2, sizeof k) == 0)
+            j++;
+        size_t s = i;
+        if ((s & 1) && !strip_tri(w, s++))
+            return false;
+        if (j - s >= 2 ? !emit_substrip(w, s, j - s + 2, &k) : j - s == 1 && !strip_tri(w, s))
+            return false;
+        i = j;
+    }
+    return true;
+}
+
 static bool walk_connected(struct walk *w)
 {
     const struct clip_draw *d = w->d;
@@ -834,11 +930,7 @@ static bool walk_connected(struct walk *w)
                 return false;
         return d->mode == GL_LINE_STRIP || seg(w, n - 1, 0);
     case GL_TRIANGLE_STRIP:
-        for (size_t i = 0; i + 2 < n; i++)
-            if (!degenerate(w, i) &&
-                !(i & 1 ? tri(w, i + 1, i, i + 2, 1, 1, 1) : tri(w, i, i + 1, i + 2, 1, 1, 1)))
-                return false;
-        return true;
+        return w->mark ? walk_strip_mark(w) : walk_strip(w);
     case GL_TRIANGLE_FAN:
         for (size_t i = 0; i + 2 < n; i++)
             if (!tri(w, 0, i + 1, i + 2, 1, 1, 1))

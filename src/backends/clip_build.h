@@ -14,6 +14,11 @@
  * keep the triangle's winding, carry edge flag 0 on every edge that is not part of the
  * primitive's boundary, and under flat shading all carry the provoking vertex's colours.
  *
+ * A strip some of whose triangles need splitting keeps its other triangles as strips where
+ * consecutive ones have the same faces: those sub-strips start at an even vertex of the
+ * program's strip (the same winding) and end at a triangle of other faces or a zero-area one,
+ * so the host decomposes them into the program's own triangles.
+ *
  * Runs are either HOST runs (the original vertices: the host computes lighting and the rest
  * per vertex, as it would have) or CPU runs (generated vertices, whose colours must be the
  * interpolation of the host's per-vertex colours: the caller supplies those when lighting is
@@ -35,6 +40,10 @@ struct clip_run {
     struct cs_emu_vertex *v;          /* the vertices to emit (front colours) */
     struct cs_emu_vertex *back;       /* CPU runs under two-sided lighting: back colours */
     size_t n, cap, cap_back;
+    /* GL_TRIANGLE_STRIP runs: the strips, strip k being v[first[k]] .. + count[k] - 1. */
+    GLint *first;
+    GLsizei *count;
+    size_t nstrip, cap_strip;
     double proj[CLIP_MAX_UNITS][16];  /* per unit: the face's projective matrix (src/core) */
     unsigned char tie[CLIP_MAX_UNITS][2];   /* per unit and row s', t': clip_tie_axes */
 };

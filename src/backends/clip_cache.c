@@ -83,6 +83,8 @@ static void drop(struct clip_cache *c, size_t i)
     for (size_t r = 0; r < e->nrun; r++) {
         free(e->runs[r].v);
         free(e->runs[r].back);
+        free(e->runs[r].first);
+        free(e->runs[r].count);
     }
     free(e->runs);
     free(e->verts);
@@ -123,8 +125,18 @@ static bool copy_runs(struct clip_cache_entry *e, const struct clip_build *b)
         struct clip_run *d = &e->runs[r];
         *d = *s;
         d->v = d->back = NULL;
+        d->first = NULL;
+        d->count = NULL;
         d->cap = d->cap_back = s->n;
+        d->cap_strip = s->nstrip;
         e->nrun = r + 1;
+        if (s->nstrip) {
+            if (!(d->first = malloc(s->nstrip * sizeof *d->first)) ||
+                !(d->count = malloc(s->nstrip * sizeof *d->count)))
+                return false;
+            memcpy(d->first, s->first, s->nstrip * sizeof *d->first);
+            memcpy(d->count, s->count, s->nstrip * sizeof *d->count);
+        }
         if (s->n && !(d->v = malloc(s->n * sizeof *d->v)))
             return false;
         if (s->n)
@@ -150,7 +162,8 @@ void clip_cache_offer(struct clip_cache *c, uint64_t hash, const struct clip_cac
     }
     size_t bytes = k->n * sizeof *v;
     for (size_t r = 0; r < b->nrun; r++)
-        bytes += b->run[r].n * sizeof *v * (b->run[r].back ? 2 : 1);
+        bytes += b->run[r].n * sizeof *v * (b->run[r].back ? 2 : 1) +
+                 b->run[r].nstrip * (sizeof(GLint) + sizeof(GLsizei));
     if (!make_room(c, bytes))
         return;
     struct clip_cache_entry *e = &c->e[c->n];

@@ -117,10 +117,11 @@ static void arrays(struct cs_context *c, const struct clip_layout *l, const floa
 #undef ARRAY
 }
 
-void clip_emit(struct cs_context *c, struct clip_emitter *e, GLenum mode,
-               const struct cs_emu_vertex *v, size_t n, unsigned attrs)
+void clip_emit_multi(struct cs_context *c, struct clip_emitter *e, GLenum mode,
+                     const struct cs_emu_vertex *v, size_t n, unsigned attrs, const GLint *first,
+                     const GLsizei *count, size_t nprim)
 {
-    if (!n)
+    if (!n || !nprim)
         return;
     const struct cs_host *h = c->host;
     unsigned units = c->st.nunits < CS_EMU_UNITS ? c->st.nunits : CS_EMU_UNITS;
@@ -136,9 +137,21 @@ void clip_emit(struct cs_context *c, struct clip_emitter *e, GLenum mode,
     struct cs_emu_client_save saved;
     cs_emu_client_draw_begin(c, &saved);
     arrays(c, &l, e->buf, edges ? e->edges : NULL, units);
-    h->glDrawArrays(mode, 0, (GLsizei)n);
+    if (!first)
+        h->glDrawArrays(mode, 0, (GLsizei)n);
+    else if (h->glMultiDrawArrays && nprim > 1)
+        h->glMultiDrawArrays(mode, first, count, (GLsizei)nprim);
+    else
+        for (size_t k = 0; k < nprim; k++)
+            h->glDrawArrays(mode, first[k], count[k]);
     cs_emu_client_draw_end(c, &saved);
     e->emitted |= attrs;
+}
+
+void clip_emit(struct cs_context *c, struct clip_emitter *e, GLenum mode,
+               const struct cs_emu_vertex *v, size_t n, unsigned attrs)
+{
+    clip_emit_multi(c, e, mode, v, n, attrs, NULL, NULL, 1);
 }
 
 void clip_emit_restore(struct cs_context *c, struct clip_emitter *e, const struct cs_emu_vertex *last)

@@ -23,6 +23,12 @@ struct clip_emitter {
 void clip_emit(struct cs_context *c, struct clip_emitter *e, GLenum mode,
                const struct cs_emu_vertex *v, size_t n, unsigned attrs);
 
+/** The same for several primitives of `mode` in one host call (MultiDrawArrays): primitive k
+ * is v[first[k]] .. v[first[k] + count[k] - 1]. */
+void clip_emit_multi(struct cs_context *c, struct clip_emitter *e, GLenum mode,
+                     const struct cs_emu_vertex *v, size_t n, unsigned attrs, const GLint *first,
+                     const GLsizei *count, size_t nprim);
+
 /** Put the current values of what was sent back to those of `last` (the draw's last vertex:
  * the program's current values after its draw). */
 void clip_emit_restore(struct cs_context *c, struct clip_emitter *e, const struct cs_emu_vertex *last);

@@ -83,7 +83,26 @@ static void test_uniform_quads(struct clip_build *b)
         check_coords(&b->run[0], "uniform quads");
 }
 
-/* A strip across +X/+Y/+Z: every output triangle keeps the strip's winding. */
+/* The triangles of a run in the host's order: GL_TRIANGLES, or the strips of a
+ * GL_TRIANGLE_STRIP run, triangle j of a strip being (j, j+1, j+2), odd j (j+1, j, j+2)
+ * (GL 1.3, 2.6.1).  Returns the count; tri[k] gets the vertex indices into the run. */
+static size_t run_triangles(const struct clip_run *r, size_t (*tri)[3], size_t cap)
+{
+    size_t n = 0;
+    if (r->mode == GL_TRIANGLES)
+        for (size_t i = 0; i + 2 < r->n && n < cap; i += 3, n++)
+            tri[n][0] = i, tri[n][1] = i + 1, tri[n][2] = i + 2;
+    if (r->mode == GL_TRIANGLE_STRIP)
+        for (size_t k = 0; k < r->nstrip; k++)
+            for (size_t j = 0; j + 2 < (size_t)r->count[k] && n < cap; j++, n++) {
+                size_t f = (size_t)r->first[k] + j;
+                tri[n][0] = j & 1 ? f + 1 : f, tri[n][1] = j & 1 ? f : f + 1, tri[n][2] = f + 2;
+            }
+    return n;
+}
+
+/* A strip across +X/+Y/+Z: every output triangle keeps the strip's winding; what is not split
+ * stays strips (GL_TRIANGLE_STRIP) or becomes triangles, nothing else. */
 static void test_strip_winding(struct clip_build *b)
 {
     for (int i = 0; i < 12; i++) {
@@ -95,15 +114,50 @@ static void test_strip_winding(struct clip_build *b)
     double want = area2(&v[0], &v[1], &v[2]) > 0 ? 1 : -1;
     size_t tris = 0;
     for (size_t r = 0; r < b->nrun; r++) {
-        CHECK(b->run[r].mode == GL_TRIANGLES, "a partly split strip gives triangles");
+        CHECK(b->run[r].mode == GL_TRIANGLES || b->run[r].mode == GL_TRIANGLE_STRIP,
+              "a partly split strip gives strips and triangles, got mode 0x%x", b->run[r].mode);
         check_coords(&b->run[r], "strip");
-        for (size_t i = 0; i + 2 < b->run[r].n; i += 3) {
-            double a = area2(&b->run[r].v[i], &b->run[r].v[i + 1], &b->run[r].v[i + 2]);
-            CHECK(a * want >= -1e-9, "run %zu triangle %zu is wound the other way", r, i / 3);
-            tris++;
+        size_t t[64][3], nt = run_triangles(&b->run[r], t, 64);
+        for (size_t i = 0; i < nt; i++) {
+            const struct cs_emu_vertex *rv = b->run[r].v;
+            double a = area2(&rv[t[i][0]], &rv[t[i][1]], &rv[t[i][2]]);
+            CHECK(a * want >= -1e-9, "run %zu triangle %zu is wound the other way", r, i);
         }
+        tris += nt;
     }
     CHECK(tris > 10, "the strip's 10 triangles, some split: got %zu", tris);
+}
+
+/* A strip whose two triangles at each end reach into +Z and whose ten in between lie in +X:
+ * those ten stay one strip, the program's vertices 2..13 unchanged (an even start: the same
+ * triangles, the same winding), the four others are split. */
+static void test_substrip(struct clip_build *b)
+{
+    for (int i = 0; i < 16; i++)
+        vertex(i, (float)(i / 2), (float)(i & 1), 1, 0.2f * (float)(i & 1) - 0.1f,
+               i < 2 || i >= 14 ? 1.5f : 0.2f);
+    struct clip_draw d = draw_of(GL_TRIANGLE_STRIP, 16);
+    CHECK(clip_build_run(b, &d), "out of memory");
+    size_t strips = 0, split = 0;
+    for (size_t r = 0; r < b->nrun; r++) {
+        const struct clip_run *run = &b->run[r];
+        split += run->kind == CLIP_CPU;
+        if (run->mode != GL_TRIANGLE_STRIP)
+            continue;
+        CHECK(run->face[0] == CS_FACE_POS_X && run->kind == CLIP_HOST,
+              "the sub-strip samples +X from the program's vertices: face %d", run->face[0]);
+        for (size_t k = 0; k < run->nstrip; k++, strips++) {
+            CHECK(run->count[k] == 12, "sub-strip of %d vertices, expected 12", run->count[k]);
+            for (int i = 0; i < run->count[k] && run->count[k] == 12; i++)
+                CHECK(memcmp(run->v[run->first[k] + i].pos, v[2 + i].pos, sizeof v[0].pos) == 0 &&
+                          memcmp(run->v[run->first[k] + i].color, v[2 + i].color,
+                                 sizeof v[0].color) == 0,
+                      "sub-strip vertex %d is not the program's vertex %d", i, 2 + i);
+        }
+        check_coords(run, "sub-strip");
+    }
+    CHECK(strips == 1, "one sub-strip, got %zu", strips);
+    CHECK(split > 0, "the end triangles cross into +Z and are split");
 }
 
 /* A polygon across faces, some edges flagged off: the flagged length drawn in LINE mode is
@@ -184,6 +238,7 @@ int main(void)
     struct clip_build b = { .nunits = 1, .unit = { 0 } };
     test_uniform_quads(&b);
     test_strip_winding(&b);
+    test_substrip(&b);
     test_edge_flags(&b);
     test_flat_colour(&b);
     test_points(&b);
