@@ -58,6 +58,8 @@ struct clip_ctx {
     struct clip_emitter emitter;
     struct clip_cache cache;
     struct clip_cache_key key;
+    bool fences;                   /* the host has glFenceSync (kick) */
+    size_t unkicked;               /* vertices drawn since the last fence */
 };
 
 static struct clip_ctx *clip_of(struct cs_context *c)
@@ -611,26 +613,12 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     return lit;
 }
 
-static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
-                      const struct cs_emu_prims *g)
+/* One draw, or one part of a draw: its runs from the cache or built, then drawn. */
+static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
+                      const struct cs_emu_prims *g, struct host_state hs, unsigned attrs,
+                      bool quads02)
 {
-    struct clip_ctx *x = clip_of(c);
-    if (!x || !reserve(x, g->n, 0)) {
-        cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
-        return;
-    }
     struct clip_build *b = &x->b;
-    b->nunits = 0;
-    for (unsigned u = 0; u < CS_EMU_UNITS && b->nunits < CLIP_MAX_UNITS; u++)
-        if (p->cube_units & (1u << u))
-            b->unit[b->nunits++] = (unsigned char)u;
-    struct host_state hs;
-    read_host_state(c, p, b, &hs);
-    /* Without our lighting or texture coordinates, generated vertices need no state of their
-     * own: they join the host's runs (fewer host draws). */
-    b->cpu_is_host = !hs.cpu_lighting && !hs.sphere_units;
-    bool quads02 = quads_along_02(x, p, g, &hs);
-    unsigned attrs = draw_attrs(p, g, b, &hs);
     const struct cs_emu_vertex *last = g->n ? &g->v[g->n - 1] : NULL;
     bool cache = clip_cache_enabled(&x->cache);
     uint64_t hash = 0;
@@ -668,6 +656,74 @@ static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
     }
 }
 
+/* llvmpipe rasterizes in threads of its own, but only what was flushed: a large draw goes in
+ * parts of whole primitives, and after each part (and after a run of small draws) the host
+ * is asked to start on what it has (a fence: a flush without glFlush's copy to OSMesa's
+ * buffer), so the next part is built while the last one is rasterized.  The pixels are
+ * those of one draw: parts are split only where the host's own draw has no state between
+ * primitives (independent points, lines, triangles, quads), and the runs of a draw are
+ * reordered only when the order does not matter (order_free).  CUBESHIM_CLIP_PARTS=0: one
+ * part per draw, no fence (to measure what it buys). */
+#define CLIP_PART_VERTICES 4096
+
+static size_t part_vertices(const struct cs_emu_prims *g)
+{
+    static int parts = -1;
+    if (parts < 0) {
+        const char *e = getenv("CUBESHIM_CLIP_PARTS");
+        parts = !(e && *e == '0');
+    }
+    unsigned per = g->mode == GL_POINTS ? 1 : g->mode == GL_LINES ? 2 :
+                   g->mode == GL_TRIANGLES ? 3 : g->mode == GL_QUADS ? 4 : 0;
+    if (!parts || !per || g->n < 2 * CLIP_PART_VERTICES)
+        return g->n;
+    size_t nparts = (g->n + CLIP_PART_VERTICES - 1) / CLIP_PART_VERTICES;
+    size_t prims = (g->n / per + nparts - 1) / nparts;
+    return prims * per;
+}
+
+static void kick(struct cs_context *c, struct clip_ctx *x, size_t n)
+{
+    const struct cs_host *h = c->host;
+    x->unkicked += n;
+    if (x->unkicked < CLIP_PART_VERTICES || !x->fences)
+        return;
+    x->unkicked = 0;
+    h->glDeleteSync(h->glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
+}
+
+static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
+                      const struct cs_emu_prims *g)
+{
+    struct clip_ctx *x = clip_of(c);
+    if (!x || !reserve(x, g->n, 0)) {
+        cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
+        return;
+    }
+    struct clip_build *b = &x->b;
+    b->nunits = 0;
+    for (unsigned u = 0; u < CS_EMU_UNITS && b->nunits < CLIP_MAX_UNITS; u++)
+        if (p->cube_units & (1u << u))
+            b->unit[b->nunits++] = (unsigned char)u;
+    struct host_state hs;
+    read_host_state(c, p, b, &hs);
+    /* Without our lighting or texture coordinates, generated vertices need no state of their
+     * own: they join the host's runs (fewer host draws). */
+    b->cpu_is_host = !hs.cpu_lighting && !hs.sphere_units;
+    bool quads02 = quads_along_02(x, p, g, &hs);
+    unsigned attrs = draw_attrs(p, g, b, &hs);
+    size_t per = part_vertices(g);
+    for (size_t at = 0; at < g->n || (at == 0 && g->n == 0); at += per) {
+        struct cs_emu_prims part = *g;
+        part.v = g->v + at;
+        part.n = g->n - at < per ? g->n - at : per;
+        draw_part(c, p, x, &part, hs, attrs, quads02);
+        kick(c, x, part.n);
+        if (!per)
+            break;
+    }
+}
+
 static void clip_detach_ctx(struct cs_context *c)
 {
     void **slot = cs_emu_backend_data(c);
@@ -693,8 +749,12 @@ static void clip_detach_ctx(struct cs_context *c)
 static void clip_attach_ctx(struct cs_context *c)
 {
     struct clip_ctx *x = clip_of(c);
-    if (x)
+    if (x) {
         clip_probe_quads(c, &x->quads);
+        /* GL 3.2 (ARB_sync) in any profile. */
+        x->fences = c->host->glFenceSync && c->host->glDeleteSync &&
+                    c->info.major * 10 + c->info.minor >= 32;
+    }
 }
 
 static const struct cs_emu_backend clip_emu = {
