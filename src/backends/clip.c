@@ -41,6 +41,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define CLIP_SEEN_BITS 12
+
+struct clip_seen {
+    uint32_t stamp, idx;
+};
+
 struct clip_ctx {
     struct clip_build b;
     float *dir;
@@ -58,6 +64,8 @@ struct clip_ctx {
     struct clip_emitter emitter;
     struct clip_cache cache;
     struct clip_cache_key key;
+    struct clip_seen *seen;        /* recent vertices by input_hash (vertex_coords) */
+    uint32_t stamp;                /* entries of this draw: seen[].stamp == stamp */
     bool fences;                   /* the host has glFenceSync (kick) */
     size_t unkicked;               /* vertices drawn since the last fence */
 };
@@ -442,22 +450,24 @@ static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct c
 /* ------------------------------------------------------------------------------------------ */
 /* A draw */
 
-/* Directions (cube units, texture matrix applied) and CPU texture coordinates (texgen
- * units) of every vertex. */
-static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
-                          const struct cs_emu_prims *g, struct cs_emu_vertex *wv)
+/* Directions (cube units, texture matrix applied), their classes, and CPU texture
+ * coordinates (texgen units) of vertices first .. first + n - 1. */
+static void coords_of(const struct cs_emu_plan *p, struct clip_ctx *x,
+                      const struct cs_emu_prims *g, struct cs_emu_vertex *wv, size_t first,
+                      size_t n)
 {
     const struct clip_build *b = &x->b;
     unsigned k3 = 3 * b->nunits;
     /* EXT 3.8.10: "The q coordinate can be ignored since it merely scales the vector without
      * affecting the direction." */
     for (unsigned k = 0; k < b->nunits; k++)
-        cs_emu_texcoords(p, b->unit[k], g->v, g->n, x->dir + 3 * k, k3, 3);
+        cs_emu_texcoords(p, b->unit[k], g->v + first, n, x->dir + k3 * first + 3 * k, k3, 3);
     if (wv)
         for (unsigned u = 0; p->texgen_units >> u; u++)
             if (p->texgen_units & (1u << u))
-                cs_emu_texcoords(p, u, g->v, g->n, wv[0].tex[u], sizeof *wv / sizeof(GLfloat), 4);
-    for (size_t i = 0; i < g->n; i++) {
+                cs_emu_texcoords(p, u, g->v + first, n, wv[first].tex[u],
+                                 sizeof *wv / sizeof(GLfloat), 4);
+    for (size_t i = first; i < first + n; i++) {
         float *d = x->dir + k3 * i;
         clip_sanitize(b->nunits, d);
         clip_classify(b->nunits, d, &x->cls[i]);
@@ -471,6 +481,76 @@ static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
             t |= (uint32_t)(f + 1) << (3 * k);
         }
         x->strict[i] = t;
+    }
+}
+
+/* What those depend on: the position, the normal and the coordinates of the units the layer
+ * computes (cs_emu_texcoord's inputs; the plan is the draw's). */
+static bool same_inputs(const struct cs_emu_vertex *a, const struct cs_emu_vertex *b,
+                        unsigned units)
+{
+    if (memcmp(a->pos, b->pos, sizeof a->pos) != 0 || memcmp(a->normal, b->normal, sizeof a->normal) != 0)
+        return false;
+    for (unsigned u = 0; units >> u; u++)
+        if ((units & (1u << u)) && memcmp(a->tex[u], b->tex[u], sizeof a->tex[u]) != 0)
+            return false;
+    return true;
+}
+
+static unsigned input_hash(const struct cs_emu_vertex *v)
+{
+    uint32_t w[6];
+    memcpy(w, v->pos, 3 * sizeof *w);
+    memcpy(w + 3, v->normal, 3 * sizeof *w);
+    uint64_t h = 0;
+    for (int k = 0; k < 6; k++)
+        h = (h ^ w[k]) * UINT64_C(0x9e3779b97f4a7c15);
+    return (unsigned)(h >> (64 - CLIP_SEEN_BITS));
+}
+
+/* coords_of every vertex.  A vertex whose inputs are bit for bit those of an earlier one
+ * takes its results (a mesh of quads sends each vertex four times, a joined strip twice):
+ * a table of recent vertices by hash finds them.  When the first vertices show few repeats,
+ * the rest go in one batch. */
+static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
+                          const struct cs_emu_prims *g, struct cs_emu_vertex *wv)
+{
+    const struct clip_build *b = &x->b;
+    unsigned k3 = 3 * b->nunits, units = wv ? p->texgen_units : 0;
+    for (unsigned k = 0; k < b->nunits; k++)
+        units |= 1u << b->unit[k];
+    if (!x->seen && g->n >= 64)
+        x->seen = calloc((size_t)1 << CLIP_SEEN_BITS, sizeof *x->seen);
+    if (!x->seen || g->n < 64) {
+        coords_of(p, x, g, wv, 0, g->n);
+        return;
+    }
+    if (++x->stamp == 0) {
+        memset(x->seen, 0, ((size_t)1 << CLIP_SEEN_BITS) * sizeof *x->seen);
+        x->stamp = 1;
+    }
+    size_t hits = 0;
+    for (size_t i = 0; i < g->n; i++) {
+        if (i == 256 && hits < 32) {
+            coords_of(p, x, g, wv, i, g->n - i);
+            return;
+        }
+        struct clip_seen *s = &x->seen[input_hash(&g->v[i])];
+        if (s->stamp != x->stamp || !same_inputs(&g->v[s->idx], &g->v[i], units)) {
+            s->stamp = x->stamp;
+            s->idx = (uint32_t)i;
+            coords_of(p, x, g, wv, i, 1);
+            continue;
+        }
+        size_t r = s->idx;
+        hits++;
+        memcpy(x->dir + k3 * i, x->dir + k3 * r, k3 * sizeof *x->dir);
+        x->cls[i] = x->cls[r];
+        x->strict[i] = x->strict[r];
+        if (wv)
+            for (unsigned u = 0; p->texgen_units >> u; u++)
+                if (p->texgen_units & (1u << u))
+                    memcpy(wv[i].tex[u], wv[r].tex[u], sizeof wv[i].tex[u]);
     }
 }
 
@@ -733,6 +813,7 @@ static void clip_detach_ctx(struct cs_context *c)
     clip_build_free(&x->b);
     free(x->dir);
     free(x->win);
+    free(x->seen);
     clip_emitter_free(&x->emitter);
     clip_cache_free(&x->cache);
     free(x->cls);
