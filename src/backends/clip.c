@@ -53,6 +53,8 @@ struct clip_ctx {
     float *win;                    /* n * 2: normalized device x, y (facing) */
     struct clip_vclass *cls;
     uint32_t *strict;
+    uint32_t *rep;                 /* per vertex: the earlier vertex with the same inputs */
+    unsigned *uniq;                /* the vertices computed (vertex_coords) */
     struct cs_emu_vertex *tri;     /* quads runs re-split as triangles */
     size_t cap_tri;
     struct cs_emu_vertex *wv;
@@ -94,6 +96,8 @@ static bool reserve(struct clip_ctx *x, size_t n, unsigned nunits)
     RE(win, 2 * sizeof(float));
     RE(cls, sizeof(struct clip_vclass));
     RE(strict, sizeof(uint32_t));
+    RE(rep, sizeof(uint32_t));
+    RE(uniq, sizeof(unsigned));
     RE(wv, sizeof(struct cs_emu_vertex));
     RE(mark, 1);
     RE(lit[0], sizeof(struct clip_lit));
@@ -451,34 +455,35 @@ static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct c
 /* A draw */
 
 /* Directions (cube units, texture matrix applied), their classes, and CPU texture
- * coordinates (texgen units) of vertices first .. first + n - 1. */
+ * coordinates (texgen units) of vertices index[0 .. n-1] (0 .. n-1 when index is NULL). */
 static void coords_of(const struct cs_emu_plan *p, struct clip_ctx *x,
-                      const struct cs_emu_prims *g, struct cs_emu_vertex *wv, size_t first,
-                      size_t n)
+                      const struct cs_emu_prims *g, struct cs_emu_vertex *wv,
+                      const unsigned *index, size_t n)
 {
     const struct clip_build *b = &x->b;
     unsigned k3 = 3 * b->nunits;
     /* EXT 3.8.10: "The q coordinate can be ignored since it merely scales the vector without
      * affecting the direction." */
     for (unsigned k = 0; k < b->nunits; k++)
-        cs_emu_texcoords(p, b->unit[k], g->v + first, n, x->dir + k3 * first + 3 * k, k3, 3);
+        cs_emu_texcoords(p, b->unit[k], g->v, index, n, x->dir + 3 * k, k3, 3);
     if (wv)
         for (unsigned u = 0; p->texgen_units >> u; u++)
             if (p->texgen_units & (1u << u))
-                cs_emu_texcoords(p, u, g->v + first, n, wv[first].tex[u],
+                cs_emu_texcoords(p, u, g->v, index, n, wv[0].tex[u],
                                  sizeof *wv / sizeof(GLfloat), 4);
-    for (size_t i = first; i < first + n; i++) {
+    for (size_t k = 0; k < n; k++) {
+        size_t i = index ? index[k] : k;
         float *d = x->dir + k3 * i;
         clip_sanitize(b->nunits, d);
         clip_classify(b->nunits, d, &x->cls[i]);
         uint32_t t = 0;
-        for (unsigned k = 0; k < b->nunits; k++) {
-            int f = clip_strict_face(&x->cls[i], k);
+        for (unsigned u = 0; u < b->nunits; u++) {
+            int f = clip_strict_face(&x->cls[i], u);
             if (f < 0) {
                 t = 0;
                 break;
             }
-            t |= (uint32_t)(f + 1) << (3 * k);
+            t |= (uint32_t)(f + 1) << (3 * u);
         }
         x->strict[i] = t;
     }
@@ -511,7 +516,7 @@ static unsigned input_hash(const struct cs_emu_vertex *v)
 /* coords_of every vertex.  A vertex whose inputs are bit for bit those of an earlier one
  * takes its results (a mesh of quads sends each vertex four times, a joined strip twice):
  * a table of recent vertices by hash finds them.  When the first vertices show few repeats,
- * the rest go in one batch. */
+ * all go in one batch. */
 static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
                           const struct cs_emu_prims *g, struct cs_emu_vertex *wv)
 {
@@ -521,29 +526,35 @@ static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
         units |= 1u << b->unit[k];
     if (!x->seen && g->n >= 64)
         x->seen = calloc((size_t)1 << CLIP_SEEN_BITS, sizeof *x->seen);
-    if (!x->seen || g->n < 64) {
-        coords_of(p, x, g, wv, 0, g->n);
+    if (!x->seen || g->n < 64 || g->n > UINT32_MAX) {
+        coords_of(p, x, g, wv, NULL, g->n);
         return;
     }
     if (++x->stamp == 0) {
         memset(x->seen, 0, ((size_t)1 << CLIP_SEEN_BITS) * sizeof *x->seen);
         x->stamp = 1;
     }
-    size_t hits = 0;
+    size_t nuniq = 0;
     for (size_t i = 0; i < g->n; i++) {
-        if (i == 256 && hits < 32) {
-            coords_of(p, x, g, wv, i, g->n - i);
+        if (i == 256 && i - nuniq < 32) {
+            coords_of(p, x, g, wv, NULL, g->n);
             return;
         }
         struct clip_seen *s = &x->seen[input_hash(&g->v[i])];
-        if (s->stamp != x->stamp || !same_inputs(&g->v[s->idx], &g->v[i], units)) {
+        if (s->stamp == x->stamp && same_inputs(&g->v[s->idx], &g->v[i], units)) {
+            x->rep[i] = s->idx;
+        } else {
             s->stamp = x->stamp;
             s->idx = (uint32_t)i;
-            coords_of(p, x, g, wv, i, 1);
-            continue;
+            x->rep[i] = (uint32_t)i;
+            x->uniq[nuniq++] = (unsigned)i;
         }
-        size_t r = s->idx;
-        hits++;
+    }
+    coords_of(p, x, g, wv, x->uniq, nuniq);
+    for (size_t i = 0; i < g->n; i++) {
+        size_t r = x->rep[i];
+        if (r == i)
+            continue;
         memcpy(x->dir + k3 * i, x->dir + k3 * r, k3 * sizeof *x->dir);
         x->cls[i] = x->cls[r];
         x->strict[i] = x->strict[r];
@@ -818,6 +829,8 @@ static void clip_detach_ctx(struct cs_context *c)
     clip_cache_free(&x->cache);
     free(x->cls);
     free(x->strict);
+    free(x->rep);
+    free(x->uniq);
     free(x->tri);
     free(x->wv);
     free(x->mark);

@@ -94,17 +94,19 @@ struct cs_texgen_vertex {
 void cs_texgen_apply_d(const struct cs_texgen_unit *unit, const struct cs_texgen_vertex *v,
                        const double current[4], double out[4]);
 
-/** cs_texgen_apply_d for n vertices, then a matrix, rounded to float: for vertex i, with
- * obj (4 floats), normal (3 floats) and current (4 floats) read at byte offset i * stride from
- * the given pointers, out + i * out_stride bytes receives the first ncomp (<= 4) coordinates of
- * (float) matrix * cs_texgen_apply_d(unit, v, current), where v.obj = obj, v.eye =
+/** cs_texgen_apply_d for many vertices, then a matrix, rounded to float: for each k < n,
+ * vertex i = index[k] (i = k when index is NULL), with obj (4 floats), normal (3 floats) and
+ * current (4 floats) read at byte offset i * stride from the given pointers, out + i *
+ * out_stride bytes receives the first ncomp (<= 4) coordinates of (float) matrix *
+ * cs_texgen_apply_d(unit, v, current), where v.obj = obj, v.eye =
  * cs_mat4_transform_d(modelview, obj) and v.normal = cs_normal_to_eye_d(nx, normal) (computed
  * only when a mode needs them), and no matrix when `matrix` is NULL.  Bit for bit the
  * composition of those functions (the same operations in the same order), only faster. */
 void cs_texgen_batch_f(const struct cs_texgen_unit *unit, const double modelview[16],
                        const struct cs_normal_xform *nx, const double *matrix, const float *obj,
-                       const float *normal, const float *current, size_t stride, size_t n,
-                       float *out, size_t out_stride, unsigned ncomp);
+                       const float *normal, const float *current, size_t stride,
+                       const unsigned *index, size_t n, float *out, size_t out_stride,
+                       unsigned ncomp);
 
 /** The GL error TexGen{ifd}[v](coord, pname, ...) raises, 0 if none.  `mode` is read only when
  * pname is TEXTURE_GEN_MODE; vector_form is nonzero for the TexGen*v entry points, the only

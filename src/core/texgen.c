@@ -236,8 +236,9 @@ static int coord_source(const struct cs_texgen_unit *unit, int c, unsigned *need
 
 void cs_texgen_batch_f(const struct cs_texgen_unit *unit, const double modelview[16],
                        const struct cs_normal_xform *nx, const double *matrix, const float *obj,
-                       const float *normal, const float *current, size_t stride, size_t n,
-                       float *out, size_t out_stride, unsigned ncomp)
+                       const float *normal, const float *current, size_t stride,
+                       const unsigned *index, size_t n, float *out, size_t out_stride,
+                       unsigned ncomp)
 {
     unsigned needs = 0;
     int src[4];
@@ -247,10 +248,11 @@ void cs_texgen_batch_f(const struct cs_texgen_unit *unit, const double modelview
         any |= src[c] == FROM_ANY;
         refl |= src[c] == FROM_REFLECTION;
     }
-    const char *po = (const char *)obj, *pn = (const char *)normal, *pc = (const char *)current;
-    char *pout = (char *)out;
-    for (size_t i = 0; i < n; i++, po += stride, pn += stride, pc += stride, pout += out_stride) {
-        const float *fo = (const float *)po, *fn = (const float *)pn, *fc = (const float *)pc;
+    for (size_t k = 0; k < n; k++) {
+        size_t i = index ? index[k] : k;
+        const float *fo = (const float *)((const char *)obj + i * stride);
+        const float *fn = (const float *)((const char *)normal + i * stride);
+        const float *fc = (const float *)((const char *)current + i * stride);
         struct cs_texgen_vertex v = { .obj = { fo[0], fo[1], fo[2], fo[3] } };
         double cur[4] = { fc[0], fc[1], fc[2], fc[3] }, res[4];
         if (needs & 1u)
@@ -274,7 +276,7 @@ void cs_texgen_batch_f(const struct cs_texgen_unit *unit, const double modelview
         }
         if (matrix)
             mat4_apply(matrix, res, res);
-        float *fout = (float *)pout;
+        float *fout = (float *)((char *)out + i * out_stride);
         for (unsigned c = 0; c < ncomp && c < 4; c++)
             fout[c] = (float)res[c];
     }

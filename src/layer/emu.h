@@ -134,10 +134,12 @@ bool cs_emu_plan_build(struct cs_context *c, struct cs_emu_plan *p);
  * the cube-map direction (s,t,r) and q), for other units it is left to the host. */
 void cs_emu_texcoord(const struct cs_emu_plan *p, unsigned u, const struct cs_emu_vertex *v,
                      GLfloat out[4]);
-/** cs_emu_texcoord of n vertices at once (the same values): the first ncomp (<= 4) coordinates
- * of vertex i to out + i * out_stride floats. */
+/** cs_emu_texcoord of many vertices at once (the same values): for k < n and vertex i =
+ * index[k] (k when index is NULL), the first ncomp (<= 4) coordinates of v[i] to out + i *
+ * out_stride floats. */
 void cs_emu_texcoords(const struct cs_emu_plan *p, unsigned u, const struct cs_emu_vertex *v,
-                      size_t n, GLfloat *out, size_t out_stride, unsigned ncomp);
+                      const unsigned *index, size_t n, GLfloat *out, size_t out_stride,
+                      unsigned ncomp);
 
 /** Host state for drawing a plan's pieces: every CS_UNIT_CUBE unit gets GL_TEXTURE_2D enabled
  * (and 1D/3D off), texgen off and an identity texture matrix; CS_UNIT_TEXGEN units texgen off

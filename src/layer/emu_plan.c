@@ -244,18 +244,21 @@ void cs_emu_texcoord(const struct cs_emu_plan *p, unsigned u, const struct cs_em
 }
 
 void cs_emu_texcoords(const struct cs_emu_plan *p, unsigned u, const struct cs_emu_vertex *v,
-                      size_t n, GLfloat *out, size_t out_stride, unsigned ncomp)
+                      const unsigned *index, size_t n, GLfloat *out, size_t out_stride,
+                      unsigned ncomp)
 {
     const struct cs_emu_unit_plan *up = u < CS_EMU_UNITS ? &p->unit[u] : NULL;
     if (!up || (up->kind != CS_UNIT_CUBE && up->kind != CS_UNIT_TEXGEN)) {
-        for (size_t i = 0; i < n; i++)
+        for (size_t k = 0; k < n; k++) {
+            size_t i = index ? index[k] : k;
             memcpy(out + i * out_stride, v[i].tex[u < CS_EMU_UNITS ? u : 0], ncomp * sizeof *out);
+        }
         return;
     }
     /* read_unit set texgen[u].enabled = cpu_coords: none enabled gives the current values. */
     cs_texgen_batch_f(&p->priv.texgen[u], p->priv.modelview, &p->priv.normal,
                       up->kind == CS_UNIT_CUBE ? p->priv.tex_matrix[u] : NULL, v->pos, v->normal,
-                      v->tex[u], sizeof *v, n, out, out_stride * sizeof *out, ncomp);
+                      v->tex[u], sizeof *v, index, n, out, out_stride * sizeof *out, ncomp);
 }
 
 /* ---------------------------------------------------------------------------------------- */

@@ -14,6 +14,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 #define NEAR(a, b) (fabs((a) - (b)) <= 1e-15 * (1 + fabs(b)))
@@ -284,9 +285,20 @@ static void test_batch(void)
         const double *m = rng_below(&r, 2) ? tm : NULL;
         unsigned ncomp = 3 + (unsigned)rng_below(&r, 2);
         memset(out, 0, sizeof out);
-        cs_texgen_batch_f(&u, mv, &x, m, in, in + 4, in + 7, STRIDE * sizeof(float), N, out,
-                          4 * sizeof(float), ncomp);
+        /* Every vertex, or every third one through an index list (the others untouched). */
+        unsigned index[N], ni = 0;
+        bool indexed = rng_below(&r, 2);
+        for (unsigned i = 0; i < N; i++)
+            if (i % 3 == 0)
+                index[ni++] = i;
+        cs_texgen_batch_f(&u, mv, &x, m, in, in + 4, in + 7, STRIDE * sizeof(float),
+                          indexed ? index : NULL, indexed ? ni : N, out, 4 * sizeof(float), ncomp);
         for (int i = 0; i < N; i++) {
+            if (indexed && i % 3 != 0) {
+                for (int k = 0; k < 4; k++)
+                    diff += out[4 * i + k] != 0;
+                continue;
+            }
             batch_reference(&u, mv, &x, m, in + i * STRIDE, ref);
             for (unsigned k = 0; k < ncomp; k++)
                 diff += memcmp(&out[4 * i + k], &ref[k], sizeof ref[k]) != 0 &&
