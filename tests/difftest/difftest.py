@@ -24,7 +24,9 @@ image are compared.  The rules (README.md says why):
   sequence contains a documented Mesa deviation (conformance/expectations.txt) before the item —
   D1 a draw with an incomplete cube map enabled beside another target (native run's notes),
   D2 a bordered TexImage/CopyTexImage that succeeded, D3 a cube proxy TexImage2D compiled into
-  a display list, D4 an empty face's TEXTURE_INTERNAL_FORMAT (raw says GL_RGBA, the spec 1) —
+  a display list, D4 an empty face's TEXTURE_INTERNAL_FORMAT (raw says GL_RGBA, the spec 1),
+  D5 Mesa's spurious INVALID_OPERATION in a COMPILE_AND_EXECUTE list, D6 the value Mesa's
+  GetTexLevelParameterfv writes when it fails (both found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
@@ -253,6 +255,12 @@ def draw_format(w):
     return None
 
 
+def restores_current(w):
+    """An array draw that ends by setting the current values its arrays left indeterminate
+    (GL 1.3 2.8; dt_draw.c restore_current): all but ArrayElement."""
+    return w[0] == 'Arrays' and len(w) > 1 and w[1] != 'ArrayElement'
+
+
 def triggers(native):
     """Op index of the first occurrence of each documented Mesa deviation in the native run."""
     t = {}
@@ -268,11 +276,13 @@ def triggers(native):
             t.setdefault('D3', k)
         if compiling and mode == 'GL_COMPILE_AND_EXECUTE':
             # D5 (README): a draw that brings a vertex attribute (or a larger size) the previous
-            # draw of the list did not have makes the list's next command report INVALID_OPERATION
+            # draw of the list did not have makes the list's next command report
+            # INVALID_OPERATION; an array draw's next commands are its own (dt_draw.c sets the
+            # current values it left indeterminate back), so the error lands on the draw's op
             fmt = draw_format(w)
             if fmt is not None:
                 if last_fmt is not None and any(n > last_fmt.get(a, 0) for a, n in fmt.items()):
-                    t.setdefault('D5', k + 1)
+                    t.setdefault('D5', k if restores_current(w) else k + 1)
                 last_fmt = fmt
         if w[0] == 'NewList' and ok:
             compiling, mode, last_fmt = True, w[2] if len(w) > 2 else '', None
@@ -300,6 +310,22 @@ def d4(raw_item, other_item):
         r2.endswith('v=1')
 
 
+def d6(raw_item, other_item):
+    """D6 (README, found by this tester): Mesa 22.3's glGetTexLevelParameterfv computes the
+    integer answer and converts it to the caller's float even when the query failed (an invalid
+    level or pname), writing an uninitialised value.  OpenGL 1.3, 2.5: "the command generating
+    the error is ignored so that it has no effect on GL state or framebuffer contents" -- nor on
+    the caller's memory.  The raw host reports the error and a value; the other side the same
+    error and nothing written."""
+    op, r1 = raw_item
+    _, r2 = other_item
+    if op.split()[0] != 'GetTexLevelParameterfv':
+        return False
+    e1, _, v1 = r1.partition(' v=')
+    e2, _, v2 = r2.partition(' v=')
+    return e1 == e2 and e1 != 'e=0' and v1 != '' and v2 == ''
+
+
 def classify(where, raw, other, native, masks=None, b_is_native=False):
     """'ok', 'host-deviation:Dn', 'backend', 'layer', 'three-way', 'native' or 'crash'.
     masks = (raw, other, native) mask images, for an image item.  When B is the native backend
@@ -320,6 +346,8 @@ def classify(where, raw, other, native, masks=None, b_is_native=False):
         n_eq_o, n_eq_r = n_item == o_item, n_item == r_item
     if where != 'image' and d4(r_item, o_item) and (n_eq_o or b_is_native):
         return 'host-deviation:D4'
+    if where != 'image' and d6(r_item, o_item) and (n_eq_o or b_is_native):
+        return 'host-deviation:D6'
     found = triggers(native)
     at = len(raw.ops) if where == 'image' else where
     if found.get('D5', at + 1) <= at:
@@ -345,6 +373,7 @@ class Judge:
 
     def __init__(self, runner, backend):
         self.r, self.backend = runner, backend
+        self.pool = ThreadPoolExecutor(max_workers=2)
 
     def aux(self, side, sources, extra):
         if not sources:
@@ -356,6 +385,12 @@ class Judge:
         got = self.r.replay(side, texts, extra)[0]
         return [got.get(i, Seq(i)) for i in range(len(sources))]
 
+    def both(self, a, b):
+        """Two re-runs side by side (the machine has two cores); a, b = (side, sources, extra)."""
+        fa = self.pool.submit(self.aux, *a)
+        got_b = self.aux(*b)
+        return fa.result(), got_b
+
     def judge_many(self, raws, others, sources):
         """[(class, where, description)] for each pair."""
         n = len(raws)
@@ -363,8 +398,8 @@ class Judge:
         img = [i for i in range(n) if first[i][0] == 'image']
         masks = {}
         if img:
-            mr = self.aux('raw', [sources[i] for i in img], ['--mask'])
-            mo = self.aux(self.backend, [sources[i] for i in img], ['--mask'])
+            src = [sources[i] for i in img]
+            mr, mo = self.both(('raw', src, ['--mask']), (self.backend, src, ['--mask']))
             for j, i in enumerate(img):
                 masks[i] = (mr[j].image, mo[j].image)
                 if masks[i][0] is None or masks[i][1] is None:
@@ -381,9 +416,10 @@ class Judge:
                 out[i] = (where, where, desc)
             else:
                 need.append(i)
-        natives = self.aux('native', [sources[i] for i in need], ['--notes'])
         nimg = [i for i in need if first[i][0] == 'image']
-        nmask = dict(zip(nimg, self.aux('native', [sources[i] for i in nimg], ['--mask'])))
+        natives, nmasks = self.both(('native', [sources[i] for i in need], ['--notes']),
+                                    ('native', [sources[i] for i in nimg], ['--mask']))
+        nmask = dict(zip(nimg, nmasks))
         for j, i in enumerate(need):
             where, desc = first[i]
             m = masks[i] + (nmask[i].image,) if i in nmask else None
@@ -414,25 +450,67 @@ def signature(judged):
     return cls
 
 
-def ddmin(lines, fails, log):
-    """Smallest-found subsequence of lines for which fails(candidates) reports failure.
-    fails takes a list of candidate line lists and returns the index of the first failing one."""
+def ddmin(items, fails, log, admissible=None):
+    """Smallest-found subsequence of items for which fails(candidates) reports failure.
+    fails takes a list of candidate item lists and returns the index of the first failing one;
+    admissible (if given) takes the same and returns whether each may be tried at all."""
     n = 2
-    while len(lines) >= 2:
-        chunk = max(1, len(lines) // n)
-        parts = [lines[i:i + chunk] for i in range(0, len(lines), chunk)]
-        cands = [p for p in parts] + [sum(parts[:i] + parts[i + 1:], []) for i in range(len(parts))]
-        cands = [c for c in cands if c and len(c) < len(lines)]
-        hit = fails(cands)
+    while len(items) >= 2:
+        chunk = max(1, len(items) // n)
+        parts = [items[i:i + chunk] for i in range(0, len(items), chunk)]
+        cands = [(True, p) for p in parts] + \
+                [(False, sum(parts[:i] + parts[i + 1:], [])) for i in range(len(parts))]
+        cands = [(sub, c) for sub, c in cands if c and len(c) < len(items)]
+        if admissible and cands:
+            ok = admissible([c for _, c in cands])
+            if not all(ok):
+                log('  shrink: %d of %d candidates leave the profile, not tried' % (
+                    len(ok) - sum(ok), len(ok)))
+            cands = [sc for sc, keep in zip(cands, ok) if keep]
+        hit = fails([c for _, c in cands]) if cands else None
         if hit is not None:
-            lines = cands[hit]
-            n = 2 if hit < len(parts) else max(n - 1, 2)
-            log('  shrink: %d ops' % len(lines))
+            subset, items = cands[hit]
+            n = 2 if subset else max(n - 1, 2)
+            log('  shrink: %d ops' % len(items))
             continue
-        if n >= len(lines):
+        if n >= len(items):
             break
-        n = min(len(lines), n * 2)
-    return lines
+        n = min(len(items), n * 2)
+    return items
+
+
+class Profile:
+    """--exact-filtering's profile while shrinking: a candidate may not sample a cube map
+    outside it (wrap CLAMP_TO_EDGE, MIN = MAG in NEAREST/LINEAR) at a draw where the original
+    sequence did not; otherwise it would shrink into a divergence of Mesa's cube sampling (it
+    ignores cube wrap modes; its cube and 2D LOD differ) instead of the one it started from.
+    The program decides by running the candidates (cubeshim-difftest --check-profile,
+    dt_profile.c); a violation is (original line, what was sampled)."""
+
+    def __init__(self, runner, lines, log=print):
+        self.r, self.lines = runner, lines
+        self.base = self.violations([list(range(len(lines)))])[0]
+        if self.base is None:
+            log('  shrink: the profile check did not complete; shrinking without it')
+        elif self.base:
+            log('  shrink: the sequence itself leaves the profile at %d draws; candidates may '
+                'too, there only' % len(self.base))
+
+    def violations(self, cands):
+        texts = ['# seed: %d\n%s' % (i, '\n'.join(self.lines[j] for j in c))
+                 for i, c in enumerate(cands)]
+        got = self.r.replay('raw', texts, ['--check-profile'])[0]
+        out = []
+        for i, c in enumerate(cands):
+            seq = got.get(i)
+            ok = seq is not None and seq.complete and all(k < len(c) for k, _ in seq.notes)
+            out.append({(c[k], note) for k, note in seq.notes} if ok else None)
+        return out
+
+    def admissible(self, cands):
+        if self.base is None:
+            return [True] * len(cands)
+        return [v is not None and v <= self.base for v in self.violations(cands)]
 
 
 def op_name(seq, where):
@@ -454,22 +532,28 @@ def shrink_key(seq, where, desc):
 
 
 def shrink(runner, judge, text, want, log=print):
-    """want = (class, shrink_key): the divergence to keep while shrinking."""
+    """want = (class, shrink_key): the divergence to keep while shrinking.  Under
+    --exact-filtering every candidate tried stays inside the profile (Profile)."""
     backend = judge.backend
+    lines = op_lines(text)
 
     def fails(cands):
-        texts = ['# seed: %d\n%s' % (i, '\n'.join(c)) for i, c in enumerate(cands)]
-        raw = runner.replay('raw', texts)[0]
+        texts = ['# seed: %d\n%s' % (i, '\n'.join(lines[j] for j in c))
+                 for i, c in enumerate(cands)]
+        fr = judge.pool.submit(runner.replay, 'raw', texts)
         oth = runner.replay(backend, texts)[0]
+        raw = fr.result()[0]
         idx = [i for i in range(len(cands)) if i in raw and i in oth]
         got = judge.judge_many([raw[i] for i in idx], [oth[i] for i in idx],
-                               [('text', '\n'.join(cands[i])) for i in idx])
+                               [('text', '\n'.join(lines[j] for j in cands[i])) for i in idx])
         for i, (cls, where, desc) in zip(idx, got):
             if (cls, shrink_key(raw[i], where, desc)) == want:
                 return i
         return None
 
-    return ddmin(op_lines(text), fails, log)
+    profile = Profile(runner, lines, log) if runner.a.exact_filtering else None
+    kept = ddmin(list(range(len(lines))), fails, log, profile.admissible if profile else None)
+    return [lines[j] for j in kept]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -514,6 +598,15 @@ def judge_batch(judge, raw, oth, seeds, b, oerr):
     return out
 
 
+def batch_next(raw, oth, first, n):
+    """The seed the next batch starts at: after this batch, or after the sequence at which
+    either side's process stopped (judge_batch counts it lost)."""
+    for s in range(first, first + n):
+        if raw.get(s) is None or oth.get(s) is None:
+            return s + 1
+    return first + n
+
+
 def cmd_run(a):
     runner = Runner(a)
     b = side_b(a)
@@ -533,9 +626,9 @@ def cmd_run(a):
     while pending:
         first, n, fr, fo = pending
         (raw, _, _), (oth, _, oerr) = fr.result(), fo.result()
-        got = judge_batch(judge, raw, oth, list(range(first, first + n)), b, oerr)
-        nxt = got[-1][0] + 1 if got else first + n
+        nxt = batch_next(raw, oth, first, n)
         pending = launch(nxt) if nxt < end else None        # the next batch runs while we judge
+        got = judge_batch(judge, raw, oth, list(range(first, first + n)), b, oerr)
         for r in got:
             counts[r[1]] = counts.get(r[1], 0) + 1
             if r[1] != 'ok':

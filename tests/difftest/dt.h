@@ -61,13 +61,18 @@ int dt_exec(const struct dt_op *op, const struct dt_exec_opts *o, struct dt_buf 
 void dt_exec_reset(const struct dt_exec_opts *o);       /* per-sequence executor state */
 int dt_is_draw(const char *name);
 void dt_note_draw(const struct dt_exec_opts *o, int opno, FILE *out);
+int dt_cube_complete(void);             /* the active unit's bound cube map, per the spec */
+
+/* ---- --check-profile: where a sequence samples a cube outside the exact-filtering profile ---- */
+void dt_profile_check(const struct dt_exec_opts *o, char *text, FILE *out);
 
 /* ---- the seam mask's texel values (README: "image rule") ---- */
 unsigned char dt_mask_value(unsigned target);
 
 /* ---- transcript helpers ---- */
 void dt_print_image(FILE *out, const unsigned char *rgba, int w, int h);
-int dt_write_png(const char *path, const unsigned char *rgba, int w, int h);   /* dt_image.cpp */
+int dt_png_load(void);                                  /* dt_png.c: 0 (and a message) if not */
+int dt_write_png(const char *path, const unsigned char *rgba, int w, int h);
 uint64_t dt_hash(const void *p, size_t n);
 
 #endif
