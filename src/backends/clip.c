@@ -38,6 +38,7 @@
 
 #include <GL/glext.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -639,6 +640,22 @@ static void window_of(const struct cs_emu_plan *p, struct clip_window *w)
     w->snap = 256;
 }
 
+/* The leading floats of struct cs_emu_vertex that a draw of these attributes sends: the
+ * position, and up to the last of normal, colour, secondary colour, fog sent. */
+static unsigned lead_floats(unsigned attrs)
+{
+    size_t end = offsetof(struct cs_emu_vertex, normal);
+    if (attrs & CS_ATTR_NORMAL)
+        end = offsetof(struct cs_emu_vertex, color);
+    if (attrs & CS_ATTR_COLOR)
+        end = offsetof(struct cs_emu_vertex, secondary);
+    if (attrs & CS_ATTR_SECONDARY)
+        end = offsetof(struct cs_emu_vertex, fog);
+    if (attrs & CS_ATTR_FOG)
+        end = offsetof(struct cs_emu_vertex, edge);
+    return (unsigned)(end / sizeof(float));
+}
+
 static bool polygon_mode(GLenum mode)
 {
     return mode == GL_TRIANGLES || mode == GL_TRIANGLE_STRIP || mode == GL_TRIANGLE_FAN ||
@@ -683,11 +700,15 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     vertex_coords(p, x, g, wv);
     struct clip_draw d = { .mode = g->mode, .v = copy ? wv : g->v, .n = g->n, .dir = x->dir,
                            .cls = x->cls, .strict = x->strict, .quad_diag02 = quads02,
-                           .units_used = (attrs / CS_ATTR_TEX0) & ((1u << CS_EMU_UNITS) - 1) };
+                           .units_used = (attrs / CS_ATTR_TEX0) & ((1u << CS_EMU_UNITS) - 1) &
+                                         ~p->cube_units,
+                           .lead_floats = lead_floats(attrs | (hs->cpu_lighting ? CS_ATTR_COLOR | CS_ATTR_SECONDARY : 0)) };
     struct clip_window win;
     window_of(p, &win);
     d.window = &win;
-    if (!b->ordered && polygon_mode(g->mode)) {
+    /* Only in polygon mode FILL: in LINE and POINT modes neighbours draw their shared edges
+     * and vertices at equal depths, where the order decides. */
+    if (!b->ordered && !b->edge_flags && polygon_mode(g->mode)) {
         device_xy(&win, g->v, g->n, x->win);
         d.win = x->win;
         d.front_ccw = hs->front_ccw;
@@ -757,15 +778,19 @@ static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct 
  * part per draw, no fence (to measure what it buys). */
 #define CLIP_PART_VERTICES 4096
 
-static size_t part_vertices(const struct cs_emu_prims *g)
+static size_t part_vertices(const struct cs_emu_prims *g, const struct clip_build *b)
 {
     static int parts = -1;
     if (parts < 0) {
         const char *e = getenv("CUBESHIM_CLIP_PARTS");
         parts = !(e && *e == '0');
     }
-    unsigned per = g->mode == GL_POINTS ? 1 : g->mode == GL_LINES ? 2 :
-                   g->mode == GL_TRIANGLES ? 3 : g->mode == GL_QUADS ? 4 : 0;
+    /* Unordered, parts regroup the runs: only where neighbours never draw a pixel twice at
+     * equal depth (filled polygons; not lines, points, or polygon modes LINE and POINT). */
+    bool fill = !b->edge_flags && !b->point_mode;
+    unsigned per = g->mode == GL_TRIANGLES && (fill || b->ordered) ? 3 :
+                   g->mode == GL_QUADS && (fill || b->ordered) ? 4 :
+                   g->mode == GL_LINES && b->ordered ? 2 : g->mode == GL_POINTS && b->ordered ? 1 : 0;
     if (!parts || !per || g->n < 2 * CLIP_PART_VERTICES)
         return g->n;
     size_t nparts = (g->n + CLIP_PART_VERTICES - 1) / CLIP_PART_VERTICES;
@@ -803,7 +828,7 @@ static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
     b->cpu_is_host = !hs.cpu_lighting && !hs.sphere_units;
     bool quads02 = quads_along_02(x, p, g, &hs);
     unsigned attrs = draw_attrs(p, g, b, &hs);
-    size_t per = part_vertices(g);
+    size_t per = part_vertices(g, b);
     for (size_t at = 0; at < g->n || (at == 0 && g->n == 0); at += per) {
         struct cs_emu_prims part = *g;
         part.v = g->v + at;

@@ -59,9 +59,15 @@ static inline void face_coords(const double m[16], const unsigned char tie[2], c
     double q = m[3] * d[0] + m[7] * d[1] + m[11] * d[2];
     for (int row = 0; row < 2; row++) {
         double v = m[row] * d[0] + m[4 + row] * d[1] + m[8 + row] * d[2];
-        for (unsigned j = 0; tie[row] >> j; j++)
-            if ((tie[row] >> j & 1u) && fabs(d[j]) <= CLIP_TIE_ZERO * fabs(q))
+        unsigned t = tie[row];
+        if (t == 1u || t == 2u || t == 4u) {     /* a face's matrix: one axis (j = 0, 1, 2) */
+            if (fabs(d[t == 1u ? 0 : t == 2u ? 1 : 2]) <= CLIP_TIE_ZERO * fabs(q))
                 v += CLIP_TIE_BIAS * q;
+        } else {
+            for (unsigned j = 0; t >> j; j++)
+                if ((t >> j & 1u) && fabs(d[j]) <= CLIP_TIE_ZERO * fabs(q))
+                    v += CLIP_TIE_BIAS * q;
+        }
         out[row] = (GLfloat)v;
     }
     out[2] = 0;
@@ -103,6 +109,7 @@ void clip_build_free(struct clip_build *b)
     }
     free(b->pool);
     free(b->gen);
+    free(b->used);
     clip_split_free(&b->split);
     memset(b, 0, sizeof *b);
 }
@@ -239,7 +246,8 @@ static void gen_vertex(const struct clip_build *b, const struct clip_draw *d,
         const float *src[3];
         for (int k = 0; k < 3; k++)
             src[k] = (const float *)&d->v[tri[k]];
-        clip_recipe_apply(rc, src, offsetof(struct cs_emu_vertex, edge) / sizeof(float), (float *)o);
+        size_t lead = d->lead_floats ? d->lead_floats : offsetof(struct cs_emu_vertex, edge) / sizeof(float);
+        clip_recipe_apply(rc, src, lead, (float *)o);
         for (unsigned u = 0; u < CS_EMU_UNITS; u++)
             if (d->units_used & (1u << u)) {
                 const float *t[3] = { d->v[tri[0]].tex[u], d->v[tri[1]].tex[u], d->v[tri[2]].tex[u] };
@@ -485,43 +493,43 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
     }
 }
 
-/* Is split vertex i a corner of some piece?  The merge drops the edge points where the face
- * tuple does not change (clip_split.h); those are drawn nowhere. */
-static bool in_pieces(const struct clip_split *s, size_t i)
+/* Every point of the pieces on the triangle's own edges, edge by edge in canonical order.
+ * Only the points drawn (corners of some piece: the merge drops the edge points where the
+ * face tuple does not change, clip_split.h): the slivers are those between the line and the
+ * pieces' own edges, and a dropped point between two drawn ones would make place_on_edge
+ * judge two half-slivers that no piece has instead of the one sliver the host rasterizes
+ * (regress/clip-dropped-edge-point-coverage).  Returns false when out of memory. */
+static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, const size_t tri[3],
+                              struct clip_split *s)
 {
+    if (!grow((void **)&b->used, &b->cap_used, s->nv, 1))
+        return false;
+    memset(b->used, 0, s->nv);
     for (size_t p = 0; p < s->npiece; p++)
         for (unsigned k = 0; k < s->piece[p].count; k++)
-            if (s->poly[s->piece[p].first + k] == i)
-                return true;
-    return false;
-}
-
-/* Every point of the pieces on the triangle's own edges, edge by edge in canonical order.
- * Only the points drawn: the slivers are those between the line and the pieces' own edges,
- * and a dropped point between two drawn ones would make place_on_edge judge two half-slivers
- * that no piece has instead of the one sliver the host rasterizes (regress/
- * clip-dropped-edge-point-coverage). */
-static void place_edge_points(const struct clip_draw *d, const size_t tri[3], struct clip_split *s)
-{
+            b->used[s->poly[s->piece[p].first + k]] = 1;
+    struct clip_recipe *pt[3][3][CLIP_MAX_PLANES];
+    size_t n[3][3] = { { 0 } };
+    for (size_t i = 0; i < s->nv; i++) {
+        const struct clip_recipe *r = &s->v[i];
+        if (r->kind == CLIP_V_EDGE && b->used[i] && r->a < 3 && r->b < 3 && r->a != r->b &&
+            n[r->a][r->b] < CLIP_MAX_PLANES)
+            pt[r->a][r->b][n[r->a][r->b]++] = &s->v[i];
+    }
     for (unsigned a = 0; a < 3; a++)
-        for (unsigned b = 0; b < 3; b++) {
-            if (a == b)
-                continue;
-            struct clip_recipe *pt[CLIP_MAX_PLANES];
-            size_t n = 0;
-            for (size_t i = 0; i < s->nv && n < CLIP_MAX_PLANES; i++)
-                if (s->v[i].kind == CLIP_V_EDGE && s->v[i].a == a && s->v[i].b == b &&
-                    in_pieces(s, i))
-                    pt[n++] = &s->v[i];
-            for (size_t i = 1; i < n; i++)        /* by u (few points: insertion) */
-                for (size_t j = i; j > 0 && pt[j - 1]->u > pt[j]->u; j--) {
-                    struct clip_recipe *t = pt[j];
-                    pt[j] = pt[j - 1];
-                    pt[j - 1] = t;
+        for (unsigned e = 0; e < 3; e++) {
+            size_t m = n[a][e];
+            struct clip_recipe **q = pt[a][e];
+            for (size_t i = 1; i < m; i++)        /* by u (few points: insertion) */
+                for (size_t j = i; j > 0 && q[j - 1]->u > q[j]->u; j--) {
+                    struct clip_recipe *t = q[j];
+                    q[j] = q[j - 1];
+                    q[j - 1] = t;
                 }
-            if (n)
-                place_on_edge(d->window, d->v[tri[a]].pos, d->v[tri[b]].pos, pt, n);
+            if (m)
+                place_on_edge(d->window, d->v[tri[a]].pos, d->v[tri[e]].pos, q, m);
         }
+    return true;
 }
 
 /* A fan triangle of a piece with two equal positions (several corners of a piece at the point
@@ -583,8 +591,8 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
     size_t np = clip_split_triangle(&b->split, b->nunits, dirs);
     if (!np)
         return false;
-    if (d->window)
-        place_edge_points(d, tri, &b->split);
+    if (d->window && !place_edge_points(b, d, tri, &b->split))
+        return false;
     const struct clip_split *s = &b->split;
     bool back = d->lit_back != NULL;
     for (size_t p = 0; p < np; p++) {

@@ -74,6 +74,8 @@ struct clip_build {
     struct clip_split split;
     struct cs_emu_vertex *gen;        /* a split piece's vertices, generated once each */
     size_t cap_gen;
+    unsigned char *used;              /* per split vertex: a corner of some piece */
+    size_t cap_used;
 };
 
 /** The draw being built. */
@@ -89,8 +91,12 @@ struct clip_draw {
     /* CPU runs' colours, per vertex (only vertices clip_build_mark marked are read), or NULL:
      * then CPU runs take the vertices' own colours. */
     const struct clip_lit *lit_front, *lit_back;
-    /* Units whose coordinates are sent (the others need not be interpolated). */
+    /* Units whose coordinates are sent and not the cube units' (the others need not be
+     * interpolated). */
     unsigned units_used;
+    /* The leading floats of a vertex (position, normal, colours, fog) that are sent: those
+     * generated vertices interpolate; 0: all of them. */
+    unsigned lead_floats;
     /* GL_QUADS: the host splits this draw's quads along 0-2, (0,1,2) (0,2,3), provoking 3
      * (llvmpipe's own path), instead of the draw module's (0,1,3) (1,2,3). */
     bool quad_diag02;

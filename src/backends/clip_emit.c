@@ -11,6 +11,7 @@
 #include "clip_emit.h"
 
 #include <GL/glext.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -61,23 +62,39 @@ static bool pack(struct clip_emitter *e, const struct clip_layout *l, const stru
         e->edges = p;
         e->cap_edges = n;
     }
+    /* The attributes sent, as (to, from, floats) copies of every vertex. */
+    struct copy {
+        unsigned to, from, n;
+    } op[5 + CS_EMU_UNITS];
+    unsigned nop = 0;
+#define OP(off, field, count)                                                               \
+    if ((off) >= 0)                                                                         \
+        op[nop++] = (struct copy){ (unsigned)(off),                                        \
+                                   offsetof(struct cs_emu_vertex, field) / sizeof(float), (count) };
+    OP(0, pos, 4);
+    OP(l->normal, normal, 3);
+    OP(l->color, color, 4);
+    OP(l->secondary, secondary, 3);
+    OP(l->fog, fog, 1);
+    for (unsigned u = 0; u < CS_EMU_UNITS; u++)
+        OP(l->tex[u], tex[u], 4);
+#undef OP
     float *o = e->buf;
     for (size_t i = 0; i < n; i++, o += l->stride) {
-        const struct cs_emu_vertex *x = &v[i];
-        memcpy(o, x->pos, 4 * sizeof *o);
-        if (l->normal >= 0)
-            memcpy(o + l->normal, x->normal, 3 * sizeof *o);
-        if (l->color >= 0)
-            memcpy(o + l->color, x->color, 4 * sizeof *o);
-        if (l->secondary >= 0)
-            memcpy(o + l->secondary, x->secondary, 3 * sizeof *o);
-        if (l->fog >= 0)
-            o[l->fog] = x->fog;
-        for (unsigned u = 0; u < CS_EMU_UNITS; u++)
-            if (l->tex[u] >= 0)
-                memcpy(o + l->tex[u], x->tex[u], 4 * sizeof *o);
+        const float *x = (const float *)&v[i];
+        for (unsigned k = 0; k < nop; k++) {
+            float *to = o + op[k].to;
+            const float *from = x + op[k].from;
+            to[0] = from[0];
+            if (op[k].n > 1) {
+                to[1] = from[1];
+                to[2] = from[2];
+                if (op[k].n > 3)
+                    to[3] = from[3];
+            }
+        }
         if (edges)
-            e->edges[i] = x->edge != 0.0F;
+            e->edges[i] = v[i].edge != 0.0F;
     }
     return true;
 }
