@@ -263,6 +263,15 @@ static void element(const struct cs_geom_array *x, GLint i, GLfloat f[4])
     const GLubyte *p = x->data + (ptrdiff_t)(i - x->lo) * x->stride;
     f[0] = f[1] = f[2] = 0;
     f[3] = 1;
+    if (x->type == GL_FLOAT && !x->bgra) {          /* the common case: the floats as they are */
+        switch (x->size) {
+        case 4: memcpy(f, p, 4 * sizeof *f); return;
+        case 3: memcpy(f, p, 3 * sizeof *f); return;
+        case 2: memcpy(f, p, 2 * sizeof *f); return;
+        case 1: memcpy(f, p, sizeof *f); return;
+        default: break;
+        }
+    }
     for (int k = 0; k < x->size && k < 4; k++)
         f[k] = component(x, p, k);
     if (x->bgra) {
