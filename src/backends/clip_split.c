@@ -29,6 +29,9 @@ static struct face_hs face_hs[CS_FACE_COUNT][4];
 static unsigned need_pos[CS_FACE_COUNT], need_neg[CS_FACE_COUNT];   /* strict containment */
 /* clip_strict_face by table: index pos | neg << 6 of one unit's six planes. */
 static signed char strict_face[1u << (2 * CLIP_UNIT_PLANES)];
+/* face_from_signs by table, with the same index. */
+static signed char signs_face[1u << (2 * CLIP_UNIT_PLANES)];
+static int face_from_signs(const signed char s[CLIP_UNIT_PLANES]);
 
 /* Plane index of n = e_a +- e_b: pairs (x,y), (x,z), (y,z), each with sb = -1 then +1. */
 static int plane_index(int lo, int hi, int sb)
@@ -62,6 +65,10 @@ __attribute__((constructor)) static void clip_split_tables(void)
     }
     for (unsigned k = 0; k < sizeof strict_face; k++) {
         unsigned p = k & 63u, q = k >> 6;
+        signed char sg[CLIP_UNIT_PLANES];
+        for (int i = 0; i < CLIP_UNIT_PLANES; i++)
+            sg[i] = (signed char)((p >> i & 1u) ? 1 : (q >> i & 1u) ? -1 : 0);
+        signs_face[k] = (signed char)(p & q ? -1 : face_from_signs(sg));
         strict_face[k] = -1;
         for (int f = 0; f < CS_FACE_COUNT; f++)
             if ((p & need_pos[f]) == need_pos[f] && (q & need_neg[f]) == need_neg[f]) {
@@ -140,6 +147,25 @@ static int face_from_signs(const signed char s[CLIP_UNIT_PLANES])
     return -1;
 }
 
+/* face_from_signs(s), by table. */
+static inline int face_of_signs(const signed char s[CLIP_UNIT_PLANES])
+{
+    unsigned p = 0, q = 0;
+    for (int i = 0; i < CLIP_UNIT_PLANES; i++) {
+        p |= (unsigned)(s[i] > 0) << i;
+        q |= (unsigned)(s[i] < 0) << i;
+    }
+    return signs_face[p | q << CLIP_UNIT_PLANES];
+}
+
+/* face_from_signs of unit u's signs in these class bits (no plane in both). */
+static inline int face_of_bits(uint64_t pos, uint64_t neg, unsigned u)
+{
+    unsigned p = (unsigned)(pos >> (CLIP_UNIT_PLANES * u)) & 63u;
+    unsigned q = (unsigned)(neg >> (CLIP_UNIT_PLANES * u)) & 63u;
+    return signs_face[p | q << CLIP_UNIT_PLANES];
+}
+
 static signed char sign_of(uint64_t pos, uint64_t neg, unsigned p)
 {
     return (pos >> p) & 1 ? 1 : (neg >> p) & 1 ? -1 : 0;
@@ -155,12 +181,8 @@ bool clip_uniform_faces(const struct clip_vclass *c, size_t n, unsigned nunits,
     }
     if (pos & neg)
         return false;
-    for (unsigned u = 0; u < nunits; u++) {
-        signed char s[CLIP_UNIT_PLANES];
-        for (int p = 0; p < CLIP_UNIT_PLANES; p++)
-            s[p] = sign_of(pos, neg, CLIP_UNIT_PLANES * u + (unsigned)p);
-        face[u] = (signed char)face_from_signs(s);
-    }
+    for (unsigned u = 0; u < nunits; u++)
+        face[u] = (signed char)face_of_bits(pos, neg, u);
     return true;
 }
 
@@ -386,7 +408,7 @@ static bool edge_face_changes(const struct edge_data *ed, unsigned unit, double 
     for (unsigned mask = 0; mask < (1u << nz); mask++) {
         for (int i = 0; i < nz; i++)
             before[zero[i]] = after[zero[i]] = (mask >> i) & 1 ? 1 : -1;
-        if (face_from_signs(before) != face_from_signs(after))
+        if (face_of_signs(before) != face_of_signs(after))
             return true;
     }
     return false;
@@ -609,10 +631,7 @@ static uint32_t cell_tuple(const struct clip_split *s, const struct cell *c, int
     }
     uint32_t t = 0;
     for (unsigned u = 0; u < w->nunits; u++) {
-        signed char sg[CLIP_UNIT_PLANES];
-        for (int p = 0; p < CLIP_UNIT_PLANES; p++)
-            sg[p] = sign_of(pos, neg, CLIP_UNIT_PLANES * u + (unsigned)p);
-        int f = face_from_signs(sg);
+        int f = face_of_bits(pos, neg, u);
         if (f < 0) {
             double ws[3] = { 0, 0, 0 };
             for (unsigned k = 0; k < c->n; k++)
@@ -920,7 +939,7 @@ size_t clip_split_segment(unsigned nunits, const float *d0, const float *d1,
                 signed char s0 = sign_of(c0.pos, c0.neg, p), s1 = sign_of(c1.pos, c1.neg, p);
                 sg[q] = cu[p] < 0 ? (s0 ? s0 : s1) : cu[p] <= lo ? s1 : s0;
             }
-            int face = face_from_signs(sg);
+            int face = face_of_signs(sg);
             if (face < 0) {
                 double mid = 0.5 * (lo + hi), d[3];
                 for (int i = 0; i < 3; i++)
