@@ -771,14 +771,18 @@ static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct 
 /* llvmpipe rasterizes in threads of its own, but only what was flushed: a large draw goes in
  * parts of whole primitives, and after each part (and after a run of small draws) the host
  * is asked to start on what it has (a fence: a flush without glFlush's copy to OSMesa's
- * buffer), so the next part is built while the last one is rasterized.  The pixels are
- * those of one draw: parts are split only where the host's own draw has no state between
- * primitives (independent points, lines, triangles, quads), and the runs of a draw are
- * reordered only when the order does not matter (order_free).  CUBESHIM_CLIP_PARTS=0: one
- * part per draw, no fence (to measure what it buys). */
-#define CLIP_PART_VERTICES 4096
+ * buffer), so the next part is built while the last one is rasterized.  The first part is
+ * small (the rasterizer idles until it is drawn), the next ones double up to
+ * CLIP_PART_MAX vertices.  The pixels are those of one draw: parts are split only where the
+ * host's own draw has no state between primitives (independent primitives), and where
+ * regrouping the runs cannot show (see part_prims).  CUBESHIM_CLIP_PARTS=0: one part per
+ * draw, no fence (to measure what it buys). */
+#define CLIP_PART_FIRST 512
+#define CLIP_PART_MAX 4096
+#define CLIP_KICK_VERTICES 1024
 
-static size_t part_vertices(const struct cs_emu_prims *g, const struct clip_build *b)
+/* The vertices of one primitive of a draw that may go in parts, or 0. */
+static unsigned part_prims(const struct cs_emu_prims *g, const struct clip_build *b)
 {
     static int parts = -1;
     if (parts < 0) {
@@ -791,18 +795,26 @@ static size_t part_vertices(const struct cs_emu_prims *g, const struct clip_buil
     unsigned per = g->mode == GL_TRIANGLES && (fill || b->ordered) ? 3 :
                    g->mode == GL_QUADS && (fill || b->ordered) ? 4 :
                    g->mode == GL_LINES && b->ordered ? 2 : g->mode == GL_POINTS && b->ordered ? 1 : 0;
-    if (!parts || !per || g->n < 2 * CLIP_PART_VERTICES)
-        return g->n;
-    size_t nparts = (g->n + CLIP_PART_VERTICES - 1) / CLIP_PART_VERTICES;
-    size_t prims = (g->n / per + nparts - 1) / nparts;
-    return prims * per;
+    return parts && g->n >= 4 * CLIP_PART_FIRST ? per : 0;
 }
 
-static void kick(struct cs_context *c, struct clip_ctx *x, size_t n)
+/* The length of part k starting at vertex `at`: whole primitives, and a short rest joins the
+ * part before it. */
+static size_t part_length(const struct cs_emu_prims *g, unsigned per, size_t at, unsigned k)
+{
+    size_t want = k < 4 ? (size_t)CLIP_PART_FIRST << k : CLIP_PART_MAX;
+    if (want > CLIP_PART_MAX)
+        want = CLIP_PART_MAX;
+    want -= want % per;
+    size_t left = g->n - at;
+    return left < want + CLIP_PART_FIRST ? left : want;
+}
+
+static void kick(struct cs_context *c, struct clip_ctx *x, size_t n, bool now)
 {
     const struct cs_host *h = c->host;
     x->unkicked += n;
-    if (x->unkicked < CLIP_PART_VERTICES || !x->fences)
+    if ((!now && x->unkicked < CLIP_KICK_VERTICES) || !x->fences || !x->unkicked)
         return;
     x->unkicked = 0;
     h->glDeleteSync(h->glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
@@ -828,15 +840,19 @@ static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
     b->cpu_is_host = !hs.cpu_lighting && !hs.sphere_units;
     bool quads02 = quads_along_02(x, p, g, &hs);
     unsigned attrs = draw_attrs(p, g, b, &hs);
-    size_t per = part_vertices(g, b);
-    for (size_t at = 0; at < g->n || (at == 0 && g->n == 0); at += per) {
+    unsigned per = part_prims(g, b);
+    if (!per) {
+        draw_part(c, p, x, g, hs, attrs, quads02);
+        kick(c, x, g->n, false);
+        return;
+    }
+    for (size_t at = 0, k = 0; at < g->n; k++) {
         struct cs_emu_prims part = *g;
         part.v = g->v + at;
-        part.n = g->n - at < per ? g->n - at : per;
+        part.n = part_length(g, per, at, (unsigned)k);
         draw_part(c, p, x, &part, hs, attrs, quads02);
-        kick(c, x, part.n);
-        if (!per)
-            break;
+        kick(c, x, part.n, true);
+        at += part.n;
     }
 }
 
