@@ -37,14 +37,25 @@
 #include "cs_core.h"
 
 #include <GL/glext.h>
+#include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
+
+#define CLIP_SEEN_BITS 12
+
+struct clip_seen {
+    uint32_t stamp, idx;
+};
 
 struct clip_ctx {
     struct clip_build b;
     float *dir;
+    float *win;                    /* n * 2: normalized device x, y (facing) */
     struct clip_vclass *cls;
     uint32_t *strict;
+    uint32_t *rep;                 /* per vertex: the earlier vertex with the same inputs */
+    unsigned *uniq;                /* the vertices computed (vertex_coords) */
     struct cs_emu_vertex *tri;     /* quads runs re-split as triangles */
     size_t cap_tri;
     struct cs_emu_vertex *wv;
@@ -56,6 +67,10 @@ struct clip_ctx {
     struct clip_emitter emitter;
     struct clip_cache cache;
     struct clip_cache_key key;
+    struct clip_seen *seen;        /* recent vertices by input_hash (vertex_coords) */
+    uint32_t stamp;                /* entries of this draw: seen[].stamp == stamp */
+    bool fences;                   /* the host has glFenceSync (kick) */
+    size_t unkicked;               /* vertices drawn since the last fence */
 };
 
 static struct clip_ctx *clip_of(struct cs_context *c)
@@ -79,8 +94,11 @@ static bool reserve(struct clip_ctx *x, size_t n, unsigned nunits)
         return false;                                                                      \
     x->field = p;
     RE(dir, 3 * CLIP_MAX_UNITS * sizeof(float));
+    RE(win, 2 * sizeof(float));
     RE(cls, sizeof(struct clip_vclass));
     RE(strict, sizeof(uint32_t));
+    RE(rep, sizeof(uint32_t));
+    RE(uniq, sizeof(unsigned));
     RE(wv, sizeof(struct cs_emu_vertex));
     RE(mark, 1);
     RE(lit[0], sizeof(struct clip_lit));
@@ -102,6 +120,7 @@ struct host_state {
     bool host_two_side;           /* the host lights both sides (LIGHTING, LIGHT_MODEL_TWO_SIDE) */
     bool cull;
     GLint cull_mode;
+    bool front_ccw;               /* FRONT_FACE is CCW */
     unsigned sphere_units;        /* host units with SPHERE_MAP texgen on S or T */
     unsigned sphere_coords[CS_EMU_UNITS];
 };
@@ -199,6 +218,9 @@ static void read_host_state(struct cs_context *c, const struct cs_emu_plan *p,
     hs->host_two_side = two_side != 0;
     hs->cull = h->glIsEnabled(GL_CULL_FACE);
     h->glGetIntegerv(GL_CULL_FACE_MODE, &hs->cull_mode);
+    GLint front = GL_CCW;
+    h->glGetIntegerv(GL_FRONT_FACE, &front);
+    hs->front_ccw = front == GL_CCW;
     find_sphere_units(c, p, hs);
 }
 
@@ -414,7 +436,9 @@ static void emit_run(struct emit *e, const struct clip_run *r)
     else if (r->mode == GL_QUADS)
         emit_quads(e, r);
     else
-        clip_emit(e->c, &e->x->emitter, r->mode, r->v, r->n, r->kind == CLIP_CPU ? e->cpu_attrs : e->attrs);
+        clip_emit_multi(e->c, &e->x->emitter, r->mode, r->v, r->n,
+                        r->kind == CLIP_CPU ? e->cpu_attrs : e->attrs, r->nstrip ? r->first : NULL,
+                        r->count, r->nstrip ? r->nstrip : 1);
 }
 
 static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
@@ -442,10 +466,12 @@ static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct c
         for (size_t i = 0; i < b->nrun; i++)
             emit_run(&e, &b->run[i]);
     } else {
-        for (int kind = CLIP_HOST; kind <= CLIP_CPU; kind++)
-            for (size_t i = 0; i < b->nrun; i++)
-                if (b->run[i].kind == kind)
-                    emit_run(&e, &b->run[i]);
+        /* What faces the viewer first (clip_draw::win), then the rest. */
+        for (int f = 1; f >= 0; f--)
+            for (int kind = CLIP_HOST; kind <= CLIP_CPU; kind++)
+                for (size_t i = 0; i < b->nrun; i++)
+                    if (b->run[i].kind == kind && b->run[i].facing == f)
+                        emit_run(&e, &b->run[i]);
     }
     cpu_state(&e, false);
     cs_emu_host_end(c, p);
@@ -459,38 +485,114 @@ static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct c
 /* ------------------------------------------------------------------------------------------ */
 /* A draw */
 
-/* Directions (cube units, texture matrix applied) and CPU texture coordinates (texgen
- * units) of every vertex. */
-static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
-                          const struct cs_emu_prims *g, struct cs_emu_vertex *wv)
+/* Directions (cube units, texture matrix applied), their classes, and CPU texture
+ * coordinates (texgen units) of vertices index[0 .. n-1] (0 .. n-1 when index is NULL). */
+static void coords_of(const struct cs_emu_plan *p, struct clip_ctx *x,
+                      const struct cs_emu_prims *g, struct cs_emu_vertex *wv,
+                      const unsigned *index, size_t n)
 {
     const struct clip_build *b = &x->b;
     unsigned k3 = 3 * b->nunits;
-    for (size_t i = 0; i < g->n; i++) {
+    /* EXT 3.8.10: "The q coordinate can be ignored since it merely scales the vector without
+     * affecting the direction." */
+    for (unsigned k = 0; k < b->nunits; k++)
+        cs_emu_texcoords(p, b->unit[k], g->v, index, n, x->dir + 3 * k, k3, 3);
+    if (wv)
+        for (unsigned u = 0; p->texgen_units >> u; u++)
+            if (p->texgen_units & (1u << u))
+                cs_emu_texcoords(p, u, g->v, index, n, wv[0].tex[u],
+                                 sizeof *wv / sizeof(GLfloat), 4);
+    for (size_t k = 0; k < n; k++) {
+        size_t i = index ? index[k] : k;
         float *d = x->dir + k3 * i;
-        for (unsigned k = 0; k < b->nunits; k++) {
-            GLfloat t[4];
-            cs_emu_texcoord(p, b->unit[k], &g->v[i], t);
-            /* EXT 3.8.10: "The q coordinate can be ignored since it merely scales the vector
-             * without affecting the direction." */
-            memcpy(d + 3 * k, t, 3 * sizeof *t);
-        }
         clip_sanitize(b->nunits, d);
         clip_classify(b->nunits, d, &x->cls[i]);
         uint32_t t = 0;
-        for (unsigned k = 0; k < b->nunits; k++) {
-            int f = clip_strict_face(&x->cls[i], k);
+        for (unsigned u = 0; u < b->nunits; u++) {
+            int f = clip_strict_face(&x->cls[i], u);
             if (f < 0) {
                 t = 0;
                 break;
             }
-            t |= (uint32_t)(f + 1) << (3 * k);
+            t |= (uint32_t)(f + 1) << (3 * u);
         }
         x->strict[i] = t;
+    }
+}
+
+/* What those depend on: the position, the normal and the coordinates of the units the layer
+ * computes (cs_emu_texcoord's inputs; the plan is the draw's). */
+static bool same_inputs(const struct cs_emu_vertex *a, const struct cs_emu_vertex *b,
+                        unsigned units)
+{
+    if (memcmp(a->pos, b->pos, sizeof a->pos) != 0 || memcmp(a->normal, b->normal, sizeof a->normal) != 0)
+        return false;
+    for (unsigned u = 0; units >> u; u++)
+        if ((units & (1u << u)) && memcmp(a->tex[u], b->tex[u], sizeof a->tex[u]) != 0)
+            return false;
+    return true;
+}
+
+static unsigned input_hash(const struct cs_emu_vertex *v)
+{
+    uint32_t w[6];
+    memcpy(w, v->pos, 3 * sizeof *w);
+    memcpy(w + 3, v->normal, 3 * sizeof *w);
+    uint64_t h = 0;
+    for (int k = 0; k < 6; k++)
+        h = (h ^ w[k]) * UINT64_C(0x9e3779b97f4a7c15);
+    return (unsigned)(h >> (64 - CLIP_SEEN_BITS));
+}
+
+/* coords_of every vertex.  A vertex whose inputs are bit for bit those of an earlier one
+ * takes its results (a mesh of quads sends each vertex four times, a joined strip twice):
+ * a table of recent vertices by hash finds them.  When the first vertices show few repeats,
+ * all go in one batch. */
+static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
+                          const struct cs_emu_prims *g, struct cs_emu_vertex *wv)
+{
+    const struct clip_build *b = &x->b;
+    unsigned k3 = 3 * b->nunits, units = wv ? p->texgen_units : 0;
+    for (unsigned k = 0; k < b->nunits; k++)
+        units |= 1u << b->unit[k];
+    if (!x->seen && g->n >= 64)
+        x->seen = calloc((size_t)1 << CLIP_SEEN_BITS, sizeof *x->seen);
+    if (!x->seen || g->n < 64 || g->n > UINT32_MAX) {
+        coords_of(p, x, g, wv, NULL, g->n);
+        return;
+    }
+    if (++x->stamp == 0) {
+        memset(x->seen, 0, ((size_t)1 << CLIP_SEEN_BITS) * sizeof *x->seen);
+        x->stamp = 1;
+    }
+    size_t nuniq = 0;
+    for (size_t i = 0; i < g->n; i++) {
+        if (i == 256 && i - nuniq < 32) {
+            coords_of(p, x, g, wv, NULL, g->n);
+            return;
+        }
+        struct clip_seen *s = &x->seen[input_hash(&g->v[i])];
+        if (s->stamp == x->stamp && same_inputs(&g->v[s->idx], &g->v[i], units)) {
+            x->rep[i] = s->idx;
+        } else {
+            s->stamp = x->stamp;
+            s->idx = (uint32_t)i;
+            x->rep[i] = (uint32_t)i;
+            x->uniq[nuniq++] = (unsigned)i;
+        }
+    }
+    coords_of(p, x, g, wv, x->uniq, nuniq);
+    for (size_t i = 0; i < g->n; i++) {
+        size_t r = x->rep[i];
+        if (r == i)
+            continue;
+        memcpy(x->dir + k3 * i, x->dir + k3 * r, k3 * sizeof *x->dir);
+        x->cls[i] = x->cls[r];
+        x->strict[i] = x->strict[r];
         if (wv)
             for (unsigned u = 0; p->texgen_units >> u; u++)
                 if (p->texgen_units & (1u << u))
-                    cs_emu_texcoord(p, u, &g->v[i], wv[i].tex[u]);
+                    memcpy(wv[i].tex[u], wv[r].tex[u], sizeof wv[i].tex[u]);
     }
 }
 
@@ -538,7 +640,7 @@ static void cache_key(struct clip_cache_key *k, const struct cs_emu_plan *p,
     k->n = g->n;
     memcpy(&k->plan, p, sizeof *p);
     const bool f[] = { b->ordered, b->flat, b->edge_flags, b->point_mode, b->cpu_is_host,
-                       quads02, hs->cpu_lighting };
+                       quads02, hs->cpu_lighting, hs->front_ccw };
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
         k->flags[i] = f[i];
     k->sphere_units = hs->sphere_units;
@@ -568,6 +670,51 @@ static void window_of(const struct cs_emu_plan *p, struct clip_window *w)
     w->snap = 256;
 }
 
+/* The leading floats of struct cs_emu_vertex that a draw of these attributes sends: the
+ * position, and up to the last of normal, colour, secondary colour, fog sent. */
+static unsigned lead_floats(unsigned attrs)
+{
+    size_t end = offsetof(struct cs_emu_vertex, normal);
+    if (attrs & CS_ATTR_NORMAL)
+        end = offsetof(struct cs_emu_vertex, color);
+    if (attrs & CS_ATTR_COLOR)
+        end = offsetof(struct cs_emu_vertex, secondary);
+    if (attrs & CS_ATTR_SECONDARY)
+        end = offsetof(struct cs_emu_vertex, fog);
+    if (attrs & CS_ATTR_FOG)
+        end = offsetof(struct cs_emu_vertex, edge);
+    return (unsigned)(end / sizeof(float));
+}
+
+static bool polygon_mode(GLenum mode)
+{
+    return mode == GL_TRIANGLES || mode == GL_TRIANGLE_STRIP || mode == GL_TRIANGLE_FAN ||
+           mode == GL_QUADS || mode == GL_QUAD_STRIP || mode == GL_POLYGON;
+}
+
+/* Normalized device x, y of every vertex (NaN behind the eye), for the primitives' facing:
+ * only the order of the runs depends on it, so float is enough. */
+static void device_xy(const struct clip_window *w, const struct cs_emu_vertex *v, size_t n,
+                      float *out)
+{
+    float m[16];
+    for (int i = 0; i < 16; i++)
+        m[i] = (float)w->mvp[i];
+    for (size_t i = 0; i < n; i++, out += 2) {
+        const GLfloat *o = v[i].pos;
+        float c[3];
+        for (int r = 0; r < 2; r++)
+            c[r] = m[r] * o[0] + m[4 + r] * o[1] + m[8 + r] * o[2] + m[12 + r] * o[3];
+        c[2] = m[3] * o[0] + m[7] * o[1] + m[11] * o[2] + m[15] * o[3];
+        if (c[2] > 0) {
+            out[0] = c[0] / c[2];
+            out[1] = c[1] / c[2];
+        } else {
+            out[0] = out[1] = NAN;
+        }
+    }
+}
+
 /* Coordinates, classes, CPU colours and the runs of a draw not in the cache.  Returns whether
  * lighting was done here (the runs then depend on it). */
 static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
@@ -584,10 +731,19 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     struct clip_draw d = { .mode = g->mode, .v = copy ? wv : g->v, .n = g->n, .dir = x->dir,
                            .cls = x->cls, .strict = x->strict, .quad_diag02 = quads02,
                            .strip_013 = quads02,
-                           .units_used = (attrs / CS_ATTR_TEX0) & ((1u << CS_EMU_UNITS) - 1) };
+                           .units_used = (attrs / CS_ATTR_TEX0) & ((1u << CS_EMU_UNITS) - 1) &
+                                         ~p->cube_units,
+                           .lead_floats = lead_floats(attrs | (hs->cpu_lighting ? CS_ATTR_COLOR | CS_ATTR_SECONDARY : 0)) };
     struct clip_window win;
     window_of(p, &win);
     d.window = &win;
+    /* Only in polygon mode FILL: in LINE and POINT modes neighbours draw their shared edges
+     * and vertices at equal depths, where the order decides. */
+    if (!b->ordered && !b->edge_flags && polygon_mode(g->mode)) {
+        device_xy(&win, g->v, g->n, x->win);
+        d.win = x->win;
+        d.front_ccw = hs->front_ccw;
+    }
     bool lit = false;
     if (b->nunits && (hs->cpu_lighting || hs->sphere_units)) {
         memset(x->mark, 0, g->n);
@@ -600,27 +756,12 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     return lit;
 }
 
-static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
-                      const struct cs_emu_prims *g)
+/* One draw, or one part of a draw: its runs from the cache or built, then drawn. */
+static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
+                      const struct cs_emu_prims *g, struct host_state hs, unsigned attrs,
+                      bool quads02)
 {
-    struct clip_ctx *x = clip_of(c);
-    if (!x || !reserve(x, g->n, 0)) {
-        cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
-        return;
-    }
     struct clip_build *b = &x->b;
-    b->nunits = 0;
-    for (unsigned u = 0; u < CS_EMU_UNITS && b->nunits < CLIP_MAX_UNITS; u++)
-        if (p->cube_units & (1u << u))
-            b->unit[b->nunits++] = (unsigned char)u;
-    struct host_state hs;
-    read_host_state(c, p, b, &hs);
-    /* Without our lighting or texture coordinates, generated vertices need no state of their
-     * own: they join the host's runs (fewer host draws). */
-    b->cpu_is_host = !hs.cpu_lighting && !hs.sphere_units;
-    /* The host's choice for this draw's quadrilaterals (one flag: a draw has one mode). */
-    bool quads02 = quads_along_02(x, p, g, &hs) || strip_013_first(x, p, g, &hs);
-    unsigned attrs = draw_attrs(p, g, b, &hs);
     const struct cs_emu_vertex *last = g->n ? &g->v[g->n - 1] : NULL;
     bool cache = clip_cache_enabled(&x->cache);
     uint64_t hash = 0;
@@ -658,6 +799,95 @@ static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
     }
 }
 
+/* llvmpipe rasterizes in threads of its own, but only what was flushed: a large draw goes in
+ * parts of whole primitives, and after each part (and after a run of small draws) the host
+ * is asked to start on what it has (a fence: a flush without glFlush's copy to OSMesa's
+ * buffer), so the next part is built while the last one is rasterized.  The first part is
+ * small (the rasterizer idles until it is drawn), the next ones double up to
+ * CLIP_PART_MAX vertices.  The pixels are those of one draw: parts are split only where the
+ * host's own draw has no state between primitives (independent primitives), and where
+ * regrouping the runs cannot show (see part_prims).  CUBESHIM_CLIP_PARTS=0: one part per
+ * draw, no fence (to measure what it buys). */
+#define CLIP_PART_FIRST 512
+#define CLIP_PART_MAX 4096
+#define CLIP_KICK_VERTICES 1024
+
+/* The vertices of one primitive of a draw that may go in parts, or 0. */
+static unsigned part_prims(const struct cs_emu_prims *g, const struct clip_build *b)
+{
+    static int parts = -1;
+    if (parts < 0) {
+        const char *e = getenv("CUBESHIM_CLIP_PARTS");
+        parts = !(e && *e == '0');
+    }
+    /* Unordered, parts regroup the runs: only where neighbours never draw a pixel twice at
+     * equal depth (filled polygons; not lines, points, or polygon modes LINE and POINT). */
+    bool fill = !b->edge_flags && !b->point_mode;
+    unsigned per = g->mode == GL_TRIANGLES && (fill || b->ordered) ? 3 :
+                   g->mode == GL_QUADS && (fill || b->ordered) ? 4 :
+                   g->mode == GL_LINES && b->ordered ? 2 : g->mode == GL_POINTS && b->ordered ? 1 : 0;
+    return parts && g->n >= 4 * CLIP_PART_FIRST ? per : 0;
+}
+
+/* The length of part k starting at vertex `at`: whole primitives, and a short rest joins the
+ * part before it. */
+static size_t part_length(const struct cs_emu_prims *g, unsigned per, size_t at, unsigned k)
+{
+    size_t want = k < 4 ? (size_t)CLIP_PART_FIRST << k : CLIP_PART_MAX;
+    if (want > CLIP_PART_MAX)
+        want = CLIP_PART_MAX;
+    want -= want % per;
+    size_t left = g->n - at;
+    return left < want + CLIP_PART_FIRST ? left : want;
+}
+
+static void kick(struct cs_context *c, struct clip_ctx *x, size_t n, bool now)
+{
+    const struct cs_host *h = c->host;
+    x->unkicked += n;
+    if ((!now && x->unkicked < CLIP_KICK_VERTICES) || !x->fences || !x->unkicked)
+        return;
+    x->unkicked = 0;
+    h->glDeleteSync(h->glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
+}
+
+static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
+                      const struct cs_emu_prims *g)
+{
+    struct clip_ctx *x = clip_of(c);
+    if (!x || !reserve(x, g->n, 0)) {
+        cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
+        return;
+    }
+    struct clip_build *b = &x->b;
+    b->nunits = 0;
+    for (unsigned u = 0; u < CS_EMU_UNITS && b->nunits < CLIP_MAX_UNITS; u++)
+        if (p->cube_units & (1u << u))
+            b->unit[b->nunits++] = (unsigned char)u;
+    struct host_state hs;
+    read_host_state(c, p, b, &hs);
+    /* Without our lighting or texture coordinates, generated vertices need no state of their
+     * own: they join the host's runs (fewer host draws). */
+    b->cpu_is_host = !hs.cpu_lighting && !hs.sphere_units;
+    /* The host's choice for this draw's quadrilaterals (one flag: a draw has one mode). */
+    bool quads02 = quads_along_02(x, p, g, &hs) || strip_013_first(x, p, g, &hs);
+    unsigned attrs = draw_attrs(p, g, b, &hs);
+    unsigned per = part_prims(g, b);
+    if (!per) {
+        draw_part(c, p, x, g, hs, attrs, quads02);
+        kick(c, x, g->n, false);
+        return;
+    }
+    for (size_t at = 0, k = 0; at < g->n; k++) {
+        struct cs_emu_prims part = *g;
+        part.v = g->v + at;
+        part.n = part_length(g, per, at, (unsigned)k);
+        draw_part(c, p, x, &part, hs, attrs, quads02);
+        kick(c, x, part.n, true);
+        at += part.n;
+    }
+}
+
 static void clip_detach_ctx(struct cs_context *c)
 {
     void **slot = cs_emu_backend_data(c);
@@ -666,10 +896,14 @@ static void clip_detach_ctx(struct cs_context *c)
         return;
     clip_build_free(&x->b);
     free(x->dir);
+    free(x->win);
+    free(x->seen);
     clip_emitter_free(&x->emitter);
     clip_cache_free(&x->cache);
     free(x->cls);
     free(x->strict);
+    free(x->rep);
+    free(x->uniq);
     free(x->tri);
     free(x->wv);
     free(x->mark);
@@ -682,8 +916,12 @@ static void clip_detach_ctx(struct cs_context *c)
 static void clip_attach_ctx(struct cs_context *c)
 {
     struct clip_ctx *x = clip_of(c);
-    if (x)
+    if (x) {
         clip_probe_quads(c, &x->quads);
+        /* GL 3.2 (ARB_sync) in any profile. */
+        x->fences = c->host->glFenceSync && c->host->glDeleteSync &&
+                    c->info.major * 10 + c->info.minor >= 32;
+    }
 }
 
 static const struct cs_emu_backend clip_emu = {

@@ -36,7 +36,19 @@ void clip_face_coords(int face, const double d[3], bool centre, GLfloat out[4])
 #define CLIP_TIE_BIAS (1.0 / 131072.0)
 #define CLIP_TIE_ZERO (1.0 / 1048576.0)
 
-void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfloat out[4])
+/* The sc (tc) axes of row s' (t') of a face's matrix: in that row, not in q'.  Bit j: axis j. */
+static void tie_axes(const double m[16], unsigned char tie[2])
+{
+    for (int row = 0; row < 2; row++) {
+        tie[row] = 0;
+        for (int j = 0; j < 3; j++)
+            if (m[4 * j + row] != 0 && m[4 * j + 3] == 0)
+                tie[row] |= (unsigned char)(1u << j);
+    }
+}
+
+static inline void face_coords(const double m[16], const unsigned char tie[2], const double d[3],
+                               bool centre, GLfloat out[4])
 {
     if (centre) {
         out[0] = out[1] = 0.5f;
@@ -47,13 +59,26 @@ void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfl
     double q = m[3] * d[0] + m[7] * d[1] + m[11] * d[2];
     for (int row = 0; row < 2; row++) {
         double v = m[row] * d[0] + m[4 + row] * d[1] + m[8 + row] * d[2];
-        for (int j = 0; j < 3; j++)             /* the sc (tc) axis: in this row, not in q' */
-            if (m[4 * j + row] != 0 && m[4 * j + 3] == 0 && fabs(d[j]) <= CLIP_TIE_ZERO * fabs(q))
+        unsigned t = tie[row];
+        if (t == 1u || t == 2u || t == 4u) {     /* a face's matrix: one axis (j = 0, 1, 2) */
+            if (fabs(d[t == 1u ? 0 : t == 2u ? 1 : 2]) <= CLIP_TIE_ZERO * fabs(q))
                 v += CLIP_TIE_BIAS * q;
+        } else {
+            for (unsigned j = 0; t >> j; j++)
+                if ((t >> j & 1u) && fabs(d[j]) <= CLIP_TIE_ZERO * fabs(q))
+                    v += CLIP_TIE_BIAS * q;
+        }
         out[row] = (GLfloat)v;
     }
     out[2] = 0;
     out[3] = (GLfloat)q;
+}
+
+void clip_face_coords_m(const double m[16], const double d[3], bool centre, GLfloat out[4])
+{
+    unsigned char tie[2];
+    tie_axes(m, tie);
+    face_coords(m, tie, d, centre, out);
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -79,9 +104,12 @@ void clip_build_free(struct clip_build *b)
     for (size_t i = 0; i < b->npool; i++) {
         free(b->pool[i].v);
         free(b->pool[i].back);
+        free(b->pool[i].first);
+        free(b->pool[i].count);
     }
     free(b->pool);
     free(b->gen);
+    free(b->used);
     clip_split_free(&b->split);
     memset(b, 0, sizeof *b);
 }
@@ -93,11 +121,13 @@ static struct clip_run *get_run(struct clip_build *b, int kind, GLenum mode, con
     if (b->cpu_is_host)
         kind = CLIP_HOST;                 /* nothing of ours to set: one draw per face */
     struct clip_run *last = b->last;
-    if (last && last->kind == kind && last->mode == mode && memcmp(last->face, face, b->nunits) == 0)
+    if (last && last->kind == kind && last->mode == mode && last->facing == b->facing &&
+        memcmp(last->face, face, b->nunits) == 0)
         return last;
     for (size_t i = b->nrun; i-- > 0;) {
         struct clip_run *r = &b->run[i];
-        if (r->kind == kind && r->mode == mode && memcmp(r->face, face, b->nunits) == 0)
+        if (r->kind == kind && r->mode == mode && r->facing == b->facing &&
+            memcmp(r->face, face, b->nunits) == 0)
             return b->last = r;
         if (b->ordered)
             break;
@@ -112,14 +142,31 @@ static struct clip_run *get_run(struct clip_build *b, int kind, GLenum mode, con
     b->run = b->pool;
     struct clip_run *r = &b->run[b->nrun++];
     r->kind = (unsigned char)kind;
+    r->facing = b->facing;
     r->mode = mode;
     memset(r->face, 0, sizeof r->face);
     memcpy(r->face, face, b->nunits);
-    for (unsigned k = 0; k < b->nunits; k++)
+    for (unsigned k = 0; k < b->nunits; k++) {
         cs_cube_face_projective_matrix_d(face[k], r->proj[k]);
+        tie_axes(r->proj[k], r->tie[k]);
+    }
     r->n = 0;
+    r->nstrip = 0;
     b->any_cpu |= kind == CLIP_CPU;
     return b->last = r;
+}
+
+/* Does triangle a, b, c face the viewer (clip_draw::win)?  Unknown (no window positions, a
+ * vertex behind the eye) counts as facing. */
+static unsigned char facing(const struct clip_draw *d, size_t a, size_t b, size_t c)
+{
+    if (!d->win)
+        return 1;
+    const float *p = d->win + 2 * a, *q = d->win + 2 * b, *r = d->win + 2 * c;
+    float area = (q[0] - p[0]) * (r[1] - p[1]) - (r[0] - p[0]) * (q[1] - p[1]);
+    if (area != area)
+        return 1;
+    return (area > 0) == d->front_ccw;
 }
 
 static struct cs_emu_vertex *run_push(struct clip_run *r, bool back)
@@ -151,6 +198,21 @@ static bool all_zero(const struct clip_build *b, const struct clip_draw *d, cons
     return true;
 }
 
+/* Original vertex i into *o, with run r's face coordinates. */
+static void put_orig(const struct clip_build *b, const struct clip_draw *d,
+                     const struct clip_run *r, struct cs_emu_vertex *o, size_t i,
+                     const bool *centre, int edge)
+{
+    *o = d->v[i];
+    const float *x = vdir(b, d, i);
+    for (unsigned k = 0; k < b->nunits; k++, x += 3) {
+        double dd[3] = { x[0], x[1], x[2] };
+        face_coords(r->proj[k], r->tie[k], dd, centre[k], o->tex[b->unit[k]]);
+    }
+    if (edge >= 0)
+        o->edge = (GLfloat)edge;
+}
+
 /* Emit original vertex i into run r, with r's face coordinates. */
 static bool push_orig(struct clip_build *b, const struct clip_draw *d, struct clip_run *r,
                       size_t i, const bool *centre, int edge)
@@ -158,14 +220,7 @@ static bool push_orig(struct clip_build *b, const struct clip_draw *d, struct cl
     struct cs_emu_vertex *o = run_push(r, false);
     if (!o)
         return false;
-    *o = d->v[i];
-    for (unsigned k = 0; k < b->nunits; k++) {
-        const float *x = vdir(b, d, i) + 3 * k;
-        double dd[3] = { x[0], x[1], x[2] };
-        clip_face_coords_m(r->proj[k], dd, centre[k], o->tex[b->unit[k]]);
-    }
-    if (edge >= 0)
-        o->edge = (GLfloat)edge;
+    put_orig(b, d, r, o, i, centre, edge);
     return true;
 }
 
@@ -191,7 +246,8 @@ static void gen_vertex(const struct clip_build *b, const struct clip_draw *d,
         const float *src[3];
         for (int k = 0; k < 3; k++)
             src[k] = (const float *)&d->v[tri[k]];
-        clip_recipe_apply(rc, src, offsetof(struct cs_emu_vertex, edge) / sizeof(float), (float *)o);
+        size_t lead = d->lead_floats ? d->lead_floats : offsetof(struct cs_emu_vertex, edge) / sizeof(float);
+        clip_recipe_apply(rc, src, lead, (float *)o);
         for (unsigned u = 0; u < CS_EMU_UNITS; u++)
             if (d->units_used & (1u << u)) {
                 const float *t[3] = { d->v[tri[0]].tex[u], d->v[tri[1]].tex[u], d->v[tri[2]].tex[u] };
@@ -203,7 +259,7 @@ static void gen_vertex(const struct clip_build *b, const struct clip_draw *d,
                                vdir(b, d, tri[2]) + 3 * k };
         double dd[3];
         clip_recipe_apply_d(rc, ds, 3, dd);
-        clip_face_coords_m(r->proj[k], dd, centre[k], o->tex[b->unit[k]]);
+        face_coords(r->proj[k], r->tie[k], dd, centre[k], o->tex[b->unit[k]]);
     }
     for (int side = 0; side < 1 + (back != NULL); side++) {
         const struct clip_lit *lit = side ? d->lit_back : d->lit_front;
@@ -415,9 +471,23 @@ static bool sliver_holds_centre(const double a[2], const double b[2], const doub
     bool xmajor = fabs(fx) >= fabs(fy);
     int major = xmajor ? 0 : 1;
     double lo = fmin(q1[major], q2[major]), hi = fmax(q1[major], q2[major]);
+    /* A quick reject per column: where both lines pass farther than `clear` from every pixel
+     * centre of the column, on the same side of all of them, no centre is between them or on
+     * either, and the exact test below would find none.  Only when both lines go the same way
+     * along the major axis (then "the same side" has the same sign for both). */
+    const double clear = 1.0 / 1024;
+    double ab_major = b[major] - a[major], ab_minor = b[1 - major] - a[1 - major];
+    double f_major = xmajor ? fx : fy;
+    bool quick = ab_major != 0 && (ab_major > 0) == (f_major > 0);
     for (double m = ceil(lo - 0.5) + 0.5; m <= hi; m += 1) {
         double t = (m - q1[major]) / (xmajor ? fx : fy);
         double minor = q1[1 - major] + t * (xmajor ? fy : fx);
+        if (quick) {
+            double on_ab = a[1 - major] + (m - a[major]) / ab_major * ab_minor;
+            double y0 = fmin(minor, on_ab) - clear, y1 = fmax(minor, on_ab) + clear;
+            if (floor(y1 - 0.5) < ceil(y0 - 0.5))
+                continue;                 /* no k + 1/2 in [y0, y1] */
+        }
         for (double cm = floor(minor - 0.5) - 0.5; cm <= minor + 1.5; cm += 1) {
             double cx = xmajor ? m : cm, cy = xmajor ? cm : m;
             if ((fabs(cx - a[0]) < margin && fabs(cy - a[1]) < margin) ||
@@ -479,43 +549,43 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
     }
 }
 
-/* Is split vertex i a corner of some piece?  The merge drops the edge points where the face
- * tuple does not change (clip_split.h); those are drawn nowhere. */
-static bool in_pieces(const struct clip_split *s, size_t i)
+/* Every point of the pieces on the triangle's own edges, edge by edge in canonical order.
+ * Only the points drawn (corners of some piece: the merge drops the edge points where the
+ * face tuple does not change, clip_split.h): the slivers are those between the line and the
+ * pieces' own edges, and a dropped point between two drawn ones would make place_on_edge
+ * judge two half-slivers that no piece has instead of the one sliver the host rasterizes
+ * (regress/clip-dropped-edge-point-coverage).  Returns false when out of memory. */
+static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, const size_t tri[3],
+                              struct clip_split *s)
 {
+    if (!grow((void **)&b->used, &b->cap_used, s->nv, 1))
+        return false;
+    memset(b->used, 0, s->nv);
     for (size_t p = 0; p < s->npiece; p++)
         for (unsigned k = 0; k < s->piece[p].count; k++)
-            if (s->poly[s->piece[p].first + k] == i)
-                return true;
-    return false;
-}
-
-/* Every point of the pieces on the triangle's own edges, edge by edge in canonical order.
- * Only the points drawn: the slivers are those between the line and the pieces' own edges,
- * and a dropped point between two drawn ones would make place_on_edge judge two half-slivers
- * that no piece has instead of the one sliver the host rasterizes (regress/
- * clip-dropped-edge-point-coverage). */
-static void place_edge_points(const struct clip_draw *d, const size_t tri[3], struct clip_split *s)
-{
+            b->used[s->poly[s->piece[p].first + k]] = 1;
+    struct clip_recipe *pt[3][3][CLIP_MAX_PLANES];
+    size_t n[3][3] = { { 0 } };
+    for (size_t i = 0; i < s->nv; i++) {
+        const struct clip_recipe *r = &s->v[i];
+        if (r->kind == CLIP_V_EDGE && b->used[i] && r->a < 3 && r->b < 3 && r->a != r->b &&
+            n[r->a][r->b] < CLIP_MAX_PLANES)
+            pt[r->a][r->b][n[r->a][r->b]++] = &s->v[i];
+    }
     for (unsigned a = 0; a < 3; a++)
-        for (unsigned b = 0; b < 3; b++) {
-            if (a == b)
-                continue;
-            struct clip_recipe *pt[CLIP_MAX_PLANES];
-            size_t n = 0;
-            for (size_t i = 0; i < s->nv && n < CLIP_MAX_PLANES; i++)
-                if (s->v[i].kind == CLIP_V_EDGE && s->v[i].a == a && s->v[i].b == b &&
-                    in_pieces(s, i))
-                    pt[n++] = &s->v[i];
-            for (size_t i = 1; i < n; i++)        /* by u (few points: insertion) */
-                for (size_t j = i; j > 0 && pt[j - 1]->u > pt[j]->u; j--) {
-                    struct clip_recipe *t = pt[j];
-                    pt[j] = pt[j - 1];
-                    pt[j - 1] = t;
+        for (unsigned e = 0; e < 3; e++) {
+            size_t m = n[a][e];
+            struct clip_recipe **q = pt[a][e];
+            for (size_t i = 1; i < m; i++)        /* by u (few points: insertion) */
+                for (size_t j = i; j > 0 && q[j - 1]->u > q[j]->u; j--) {
+                    struct clip_recipe *t = q[j];
+                    q[j] = q[j - 1];
+                    q[j - 1] = t;
                 }
-            if (n)
-                place_on_edge(d->window, d->v[tri[a]].pos, d->v[tri[b]].pos, pt, n);
+            if (m)
+                place_on_edge(d->window, d->v[tri[a]].pos, d->v[tri[e]].pos, q, m);
         }
+    return true;
 }
 
 /* A fan triangle of a piece with two equal positions (several corners of a piece at the point
@@ -577,8 +647,8 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
     size_t np = clip_split_triangle(&b->split, b->nunits, dirs);
     if (!np)
         return false;
-    if (d->window)
-        place_edge_points(d, tri, &b->split);
+    if (d->window && !place_edge_points(b, d, tri, &b->split))
+        return false;
     const struct clip_split *s = &b->split;
     bool back = d->lit_back != NULL;
     for (size_t p = 0; p < np; p++) {
@@ -818,6 +888,7 @@ static bool tri_p(struct walk *w, size_t a, size_t b, size_t c, unsigned char ea
         return true;
     }
     unsigned char e[3] = { ea, eb, ec };
+    w->b->facing = facing(w->d, a, b, c);
     return emit_triangle(w->b, w->d, t, e, prov);
 }
 
@@ -838,6 +909,7 @@ static bool seg(struct walk *w, size_t a, size_t b)
         }
         return true;
     }
+    w->b->facing = 1;
     return emit_segment(w->b, w->d, a, b);
 }
 
@@ -862,12 +934,12 @@ static bool whole(struct walk *w, GLenum mode, size_t first, size_t count, bool 
             centre[k] = all_zero(b, d, idx, 1, k);
         }
     }
+    b->facing = count >= 3 ? facing(d, first, first + 1, first + 2) : 1;
     struct clip_run *r = get_run(b, CLIP_HOST, mode, face);
-    if (!r)
+    if (!r || !grow((void **)&r->v, &r->cap, r->n + count, sizeof *r->v))
         return false;
     for (size_t i = first; i < first + count; i++)
-        if (!push_orig(b, d, r, i, centre, -1))
-            return false;
+        put_orig(b, d, r, &r->v[r->n++], i, centre, -1);
     return true;
 }
 
@@ -883,6 +955,7 @@ static bool walk_independent(struct walk *w)
     size_t n = d->n;
     switch (d->mode) {
     case GL_POINTS:
+        w->b->facing = 1;
         for (size_t i = 0; i < n; i++)
             if (!w->mark && !emit_point(w->b, d, i))
                 return false;
@@ -934,6 +1007,99 @@ static bool degenerate(const struct walk *w, size_t i)
            !memcmp(v[i].pos, v[i + 2].pos, sizeof v->pos);
 }
 
+/* Strip triangle i in the host's order: (i, i+1, i+2), odd i (i+1, i, i+2). */
+static bool strip_tri(struct walk *w, size_t i)
+{
+    return i & 1 ? tri(w, i + 1, i, i + 2, 1, 1, 1) : tri(w, i, i + 1, i + 2, 1, 1, 1);
+}
+
+static bool walk_strip_mark(struct walk *w)
+{
+    for (size_t i = 0; i + 2 < w->d->n; i++)
+        if (!degenerate(w, i) && !strip_tri(w, i))
+            return false;
+    return true;
+}
+
+/* What a strip triangle that needs no split is drawn with: its faces, facing and zero
+ * directions (emit_triangle's choices); false if it needs the split. */
+struct strip_key {
+    signed char face[CLIP_MAX_UNITS];
+    bool centre[CLIP_MAX_UNITS];
+    unsigned char facing;
+};
+
+static bool strip_whole(struct walk *w, size_t i, struct strip_key *k)
+{
+    struct clip_build *b = w->b;
+    const struct clip_draw *d = w->d;
+    size_t t[3] = { i & 1 ? i + 1 : i, i & 1 ? i : i + 1, i + 2 };
+    memset(k, 0, sizeof *k);
+    if (degenerate(w, i) || !uniform_tri(b, d, t, k->face))
+        return false;
+    for (unsigned u = 0; u < b->nunits; u++) {
+        if (k->face[u] < 0)
+            k->face[u] = (signed char)cs_cube_select_f(vdir(b, d, t[0]) + 3 * u, NULL, NULL);
+        k->centre[u] = all_zero(b, d, t, 3, u);
+    }
+    k->facing = facing(d, t[0], t[1], t[2]);
+    return true;
+}
+
+/* Strip vertices first .. first + count - 1 (first even) as one strip of a HOST run. */
+static bool emit_substrip(struct walk *w, size_t first, size_t count, const struct strip_key *k)
+{
+    struct clip_build *b = w->b;
+    b->facing = k->facing;
+    struct clip_run *r = get_run(b, CLIP_HOST, GL_TRIANGLE_STRIP, k->face);
+    size_t need = r && r->n && !r->nstrip ? 2 : 1;    /* a whole strip there already */
+    if (!r || !grow((void **)&r->v, &r->cap, r->n + count, sizeof *r->v))
+        return false;
+    if (r->nstrip + need > r->cap_strip) {
+        size_t cap = r->cap_strip, cap2 = r->cap_strip;
+        if (!grow((void **)&r->first, &cap, r->nstrip + need, sizeof *r->first) ||
+            !grow((void **)&r->count, &cap2, r->nstrip + need, sizeof *r->count))
+            return false;
+        r->cap_strip = cap;               /* both grow alike from the same capacity */
+    }
+    if (need == 2) {
+        r->first[0] = 0;
+        r->count[r->nstrip++] = (GLsizei)r->n;
+    }
+    r->first[r->nstrip] = (GLint)r->n;
+    r->count[r->nstrip++] = (GLsizei)count;
+    for (size_t i = first; i < first + count; i++)
+        put_orig(b, w->d, r, &r->v[r->n++], i, k->centre, -1);
+    return true;
+}
+
+/* A strip that needs some splitting: each maximal sequence of consecutive triangles with the
+ * same strip_key goes as a sub-strip from its first even vertex on (an odd first triangle and
+ * a lone triangle as triangles, as the others). */
+static bool walk_strip(struct walk *w)
+{
+    size_t n = w->d->n;
+    for (size_t i = 0; i + 2 < n;) {
+        struct strip_key k, k2;
+        if (!strip_whole(w, i, &k)) {
+            if (!degenerate(w, i) && !strip_tri(w, i))
+                return false;
+            i++;
+            continue;
+        }
+        size_t j = i + 1;
+        while (j + 2 < n && strip_whole(w, j, &k2) && memcmp(&k, &k2, sizeof k) == 0)
+            j++;
+        size_t s = i;
+        if ((s & 1) && !strip_tri(w, s++))
+            return false;
+        if (j - s >= 2 ? !emit_substrip(w, s, j - s + 2, &k) : j - s == 1 && !strip_tri(w, s))
+            return false;
+        i = j;
+    }
+    return true;
+}
+
 static bool walk_connected(struct walk *w)
 {
     const struct clip_draw *d = w->d;
@@ -958,11 +1124,7 @@ static bool walk_connected(struct walk *w)
                 return false;
         return d->mode == GL_LINE_STRIP || seg(w, n - 1, 0);
     case GL_TRIANGLE_STRIP:
-        for (size_t i = 0; i + 2 < n; i++)
-            if (!degenerate(w, i) &&
-                !(i & 1 ? tri(w, i + 1, i, i + 2, 1, 1, 1) : tri(w, i, i + 1, i + 2, 1, 1, 1)))
-                return false;
-        return true;
+        return w->mark ? walk_strip_mark(w) : walk_strip(w);
     case GL_TRIANGLE_FAN:
         for (size_t i = 0; i + 2 < n; i++)
             if (!tri(w, 0, i + 1, i + 2, 1, 1, 1))
@@ -1020,6 +1182,7 @@ bool clip_build_run(struct clip_build *b, const struct clip_draw *d)
     b->run = b->pool;
     b->any_cpu = false;
     b->last = NULL;
+    b->facing = 1;
     struct walk w = { b, d, NULL, 0 };
     return walk(&w);
 }

@@ -15,6 +15,11 @@
  * keep the triangle's winding, carry edge flag 0 on every edge that is not part of the
  * primitive's boundary, and under flat shading all carry the provoking vertex's colours.
  *
+ * A strip some of whose triangles need splitting keeps its other triangles as strips where
+ * consecutive ones have the same faces: those sub-strips start at an even vertex of the
+ * program's strip (the same winding) and end at a triangle of other faces or a zero-area one,
+ * so the host decomposes them into the program's own triangles.
+ *
  * Runs are either HOST runs (the original vertices: the host computes lighting and the rest
  * per vertex, as it would have) or CPU runs (generated vertices, whose colours must be the
  * interpolation of the host's per-vertex colours: the caller supplies those when lighting is
@@ -30,12 +35,18 @@ enum clip_kind { CLIP_HOST, CLIP_CPU };
 
 struct clip_run {
     unsigned char kind;               /* enum clip_kind */
+    unsigned char facing;             /* 1: its primitives face the viewer (clip_draw::win) */
     GLenum mode;
     signed char face[CLIP_MAX_UNITS];
     struct cs_emu_vertex *v;          /* the vertices to emit (front colours) */
     struct cs_emu_vertex *back;       /* CPU runs under two-sided lighting: back colours */
     size_t n, cap, cap_back;
+    /* GL_TRIANGLE_STRIP runs: the strips, strip k being v[first[k]] .. + count[k] - 1. */
+    GLint *first;
+    GLsizei *count;
+    size_t nstrip, cap_strip;
     double proj[CLIP_MAX_UNITS][16];  /* per unit: the face's projective matrix (src/core) */
+    unsigned char tie[CLIP_MAX_UNITS][2];   /* per unit and row s', t': clip_tie_axes */
 };
 
 /** Lit colours of one vertex: primary rgba, secondary rgb. */
@@ -53,6 +64,7 @@ struct clip_build {
     bool edge_flags;                  /* a polygon mode is not FILL: compute edge flags */
     bool point_mode;                  /* both polygon modes are POINT */
     bool cpu_is_host;                 /* CPU runs need no state of their own: merge them */
+    unsigned char facing;             /* internal: of the primitive being built */
     /* Results of clip_build_run, valid until the next call. */
     struct clip_run *run;
     size_t nrun;
@@ -63,6 +75,8 @@ struct clip_build {
     struct clip_split split;
     struct cs_emu_vertex *gen;        /* a split piece's vertices, generated once each */
     size_t cap_gen;
+    unsigned char *used;              /* per split vertex: a corner of some piece */
+    size_t cap_used;
 };
 
 /** The draw being built. */
@@ -78,8 +92,12 @@ struct clip_draw {
     /* CPU runs' colours, per vertex (only vertices clip_build_mark marked are read), or NULL:
      * then CPU runs take the vertices' own colours. */
     const struct clip_lit *lit_front, *lit_back;
-    /* Units whose coordinates are sent (the others need not be interpolated). */
+    /* Units whose coordinates are sent and not the cube units' (the others need not be
+     * interpolated). */
     unsigned units_used;
+    /* The leading floats of a vertex (position, normal, colours, fog) that are sent: those
+     * generated vertices interpolate; 0: all of them. */
+    unsigned lead_floats;
     /* GL_QUADS: the host splits this draw's quads along 0-2, (0,1,2) (0,2,3), provoking 3
      * (llvmpipe's own path), instead of the draw module's (0,1,3) (1,2,3). */
     bool quad_diag02;
@@ -91,6 +109,12 @@ struct clip_draw {
      * generated on a triangle's own edges where the host's snapping of window coordinates
      * cannot change which pixel centres the edge covers (clip_build.c, place_edge_points). */
     const struct clip_window *window;
+    /* Optional (NULL: every run faces the viewer): per vertex its normalized device x, y (NaN
+     * when w <= 0), and whether counter-clockwise is the front (FRONT_FACE CCW).  Unordered
+     * draws keep the primitives that face the viewer apart from the others, so that they can
+     * be drawn first: what they hide then fails the depth test before it is shaded. */
+    const float *win;
+    bool front_ccw;
 };
 
 /** Object to window coordinates as the host computes them: clip = mvp * obj (column-major),
