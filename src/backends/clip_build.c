@@ -455,11 +455,17 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
     if (len * w->snap < 2)
         return;
     double step = (hi - lo) / (len * w->snap), prev_u = lo, prev[2] = { A[0], A[1] };
+    /* A step along the major axis moves the rounded point across the line by `slope` of a
+     * grid step: a steep edge needs about 1/slope steps to try every offset (seed 5115: a
+     * point 0.002 px off an edge of slope 1/40 left a pixel centre 0.004 px inside). */
+    double dx = fabs(B[0] - A[0]), dy = fabs(B[1] - A[1]);
+    double slope = fmin(dx, dy) / fmax(dx, dy);
+    int reach = 12 + (int)fmin(64, ceil(1 / fmax(slope, 1.0 / 64)));
     for (size_t k = 0; k < n; k++) {
         double u0 = pt[k]->u, next_u = k + 1 < n ? fmin(pt[k + 1]->u, hi) : hi, best = u0, P[2];
         if (!(u0 > lo && u0 < hi))
             continue;                 /* clipped away: the host makes its own point */
-        for (int j = 0; j <= 24; j++) {
+        for (int j = 0; j <= 2 * reach; j++) {
             double u = u0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * step;
             if (!(u > prev_u && u < next_u) || !edge_window(w, pa, pb, u, P))
                 continue;
