@@ -473,6 +473,7 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
     double step = 1 / (len * w->snap), prev_u = 0, prev[2] = { A[0], A[1] };
     for (size_t k = 0; k < n; k++) {
         double u0 = pt[k]->u, next_u = k + 1 < n ? pt[k + 1]->u : 1, best = u0, P[2];
+        bool found = false;
         for (int j = 0; j <= 24; j++) {
             double u = u0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * step;
             if (!(u > prev_u && u < next_u) || !edge_window(w, pa, pb, u, P))
@@ -480,6 +481,7 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
             if (!sliver_holds_centre(A, B, prev, P, w->snap) &&
                 !sliver_holds_centre(A, B, P, B, w->snap)) {
                 best = u;
+                found = true;
                 break;
             }
         }
@@ -488,8 +490,12 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
         pt[k]->w[pt[k]->a] = 1 - best;
         pt[k]->w[pt[k]->b] = best;
         prev_u = best;
-        if (!edge_window(w, pa, pb, best, prev))
+        if (found) {                      /* P is the window position of best */
+            prev[0] = P[0];
+            prev[1] = P[1];
+        } else if (!edge_window(w, pa, pb, best, prev)) {
             return;
+        }
     }
 }
 
