@@ -535,6 +535,7 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
         double u0 = pt[k]->u, next_u = k + 1 < n ? fmin(pt[k + 1]->u, hi) : hi, best = u0, P[2];
         if (!(u0 > lo && u0 < hi))
             continue;                 /* clipped away: the host makes its own point */
+        bool found = false;
         for (int j = 0; j <= 2 * reach; j++) {
             double u = u0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * step;
             if (!(u > prev_u && u < next_u) || !edge_window(w, pa, pb, u, P))
@@ -542,6 +543,7 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
             if (!sliver_holds_centre(A, B, prev, P, w->snap) &&
                 !sliver_holds_centre(A, B, P, B, w->snap)) {
                 best = u;
+                found = true;
                 break;
             }
         }
@@ -550,8 +552,12 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
         pt[k]->w[pt[k]->a] = 1 - best;
         pt[k]->w[pt[k]->b] = best;
         prev_u = best;
-        if (!edge_window(w, pa, pb, best, prev))
+        if (found) {                      /* P is the window position of best */
+            prev[0] = P[0];
+            prev[1] = P[1];
+        } else if (!edge_window(w, pa, pb, best, prev)) {
             return;
+        }
     }
 }
 
