@@ -319,6 +319,7 @@ static bool face_run(struct cs_context *c, int face, void *arg)
     struct face_call *a = arg;
     const struct cs_host *h = c->host;
     const GLenum t2 = GL_TEXTURE_2D;
+    union { GLint i[4]; GLfloat f[4]; } level_v = { { 0 } };
     cs_stash_host_error(c);
     switch (a->op) {
     case OP_SUB:
@@ -333,10 +334,15 @@ static bool face_run(struct cs_context *c, int face, void *arg)
         break;
     case OP_GET_IMAGE: h->glGetTexImage(t2, a->level, a->format, a->type, a->dst); break;
     case OP_GET_COMPRESSED: h->glGetCompressedTexImage(t2, a->level, a->dst); break;
-    case OP_LEVEL_IV: h->glGetTexLevelParameteriv(t2, a->level, a->pname, a->dst); break;
-    case OP_LEVEL_FV: h->glGetTexLevelParameterfv(t2, a->level, a->pname, a->dst); break;
+    case OP_LEVEL_IV: h->glGetTexLevelParameteriv(t2, a->level, a->pname, level_v.i); break;
+    case OP_LEVEL_FV: h->glGetTexLevelParameterfv(t2, a->level, a->pname, level_v.f); break;
     }
     a->ok = cs_host_error_after(c) == 0;
+    /* "When an error is generated, the command has no effect" (GL 1.3, 2.5), not even on
+     * params: Mesa writes an uninitialised value when GetTexLevelParameter fails (seed 6482,
+     * difftest D6), so the answer goes through a buffer of ours. */
+    if (a->ok && a->dst && (a->op == OP_LEVEL_IV || a->op == OP_LEVEL_FV))
+        memcpy(a->dst, &level_v, a->op == OP_LEVEL_IV ? sizeof(GLint) : sizeof(GLfloat));
     return false;
 }
 
@@ -505,11 +511,14 @@ static void proxy_level_query(struct cs_context *c, GLint level, GLenum pname, v
     const struct emu_proxy_cmd *cmd = &emu(c)->proxy.cube[level];
     cs_emu_lists_suspend(c);
     emu_proxy2d_issue(c, cmd, level);
+    union { GLint i[4]; GLfloat f[4]; } v = { { 0 } };
     if (fv)
-        c->host->glGetTexLevelParameterfv(GL_PROXY_TEXTURE_2D, level, pname, params);
+        c->host->glGetTexLevelParameterfv(GL_PROXY_TEXTURE_2D, level, pname, v.f);
     else
-        c->host->glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, level, pname, params);
+        c->host->glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, level, pname, v.i);
     bool ok = cs_host_error_after(c) == 0;
+    if (ok && params)                       /* no write on error (face_fn) */
+        memcpy(params, &v, fv ? sizeof(GLfloat) : sizeof(GLint));
     fix_level_answer(c, -1, level, pname, params, fv, ok);
     emu_proxy2d_restore(c, cmd->kind == EMU_PROXY_STORAGE ? -1 : level);
     cs_emu_lists_resume(c);
