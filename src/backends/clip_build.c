@@ -427,17 +427,26 @@ static bool sliver_holds_centre(const double a[2], const double b[2], const doub
      * along the major axis (then "the same side" has the same sign for both). */
     const double clear = 1.0 / 1024;
     double ab_major = b[major] - a[major], ab_minor = b[1 - major] - a[1 - major];
-    double f_major = xmajor ? fx : fy;
-    bool quick = ab_major != 0 && (ab_major > 0) == (f_major > 0);
+    double f_major = xmajor ? fx : fy, f_minor = xmajor ? fy : fx;
+    /* (Window coordinates: within 2^20 of 0, where the slopes below differ from the
+     * divisions by far less than `clear`, and floor and ceil by conversion are exact.) */
+    bool quick = ab_major != 0 && (ab_major > 0) == (f_major > 0) &&
+                 fmax(fabs(lo), fabs(hi)) < 1048576 && fabs(a[1 - major]) < 1048576 &&
+                 fabs(q1[1 - major]) < 1048576;
+    double f_slope = f_minor / f_major, ab_slope = ab_minor / ab_major;
     for (double m = ceil(lo - 0.5) + 0.5; m <= hi; m += 1) {
+        if (quick) {
+            double y = q1[1 - major] + (m - q1[major]) * f_slope;
+            double on_ab = a[1 - major] + (m - a[major]) * ab_slope;
+            double y0 = (y < on_ab ? y : on_ab) - clear - 0.5, y1 = (y < on_ab ? on_ab : y) + clear - 0.5;
+            double k0 = (double)(long long)y0, k1 = (double)(long long)y1;   /* to ceil, floor */
+            k0 += k0 < y0;
+            k1 -= k1 > y1;
+            if (k1 < k0)
+                continue;                 /* no k + 1/2 in [y0, y1] + 1/2 */
+        }
         double t = (m - q1[major]) / (xmajor ? fx : fy);
         double minor = q1[1 - major] + t * (xmajor ? fy : fx);
-        if (quick) {
-            double on_ab = a[1 - major] + (m - a[major]) / ab_major * ab_minor;
-            double y0 = fmin(minor, on_ab) - clear, y1 = fmax(minor, on_ab) + clear;
-            if (floor(y1 - 0.5) < ceil(y0 - 0.5))
-                continue;                 /* no k + 1/2 in [y0, y1] */
-        }
         for (double cm = floor(minor - 0.5) - 0.5; cm <= minor + 1.5; cm += 1) {
             double cx = xmajor ? m : cm, cy = xmajor ? cm : m;
             if ((fabs(cx - a[0]) < margin && fabs(cy - a[1]) < margin) ||
