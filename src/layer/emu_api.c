@@ -625,6 +625,13 @@ static void GLAPIENTRY emu_glPopAttrib(void)
     int d = c->st.attrib_depth;
     GLbitfield mask = d > 0 && c->st.attrib ? c->st.attrib[d - 1].mask : 0;
     cs_stash_host_error(c);
+    if (mask & GL_CURRENT_BIT) {
+        /* And a current value the layer set after its last draw (cs_geom_restore_current) can
+         * still be pending in Mesa and land after the pop, over the restored one (regress/
+         * clip-popattrib-current-colour, seed 6973): a query first makes the host take it. */
+        GLfloat flush[4];
+        c->host->glGetFloatv(GL_CURRENT_COLOR, flush);
+    }
     c->host->glPopAttrib();
     if (cs_host_error_after(c) == 0) {
         if (mask & GL_CURRENT_BIT)
