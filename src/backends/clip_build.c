@@ -615,13 +615,24 @@ static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, c
  * in a GL_TRIANGLES draw of 9 vertices, one triangle followed (or preceded) by two whose
  * positions coincide is not drawn at all (softpipe draws it; 6 or 12 vertices draw it;
  * regress/clip-degenerate-pieces-coverage).  In LINE and POINT modes they are kept. */
-static bool zero_area(const struct clip_build *b, const struct cs_emu_vertex *p,
-                      const struct cs_emu_vertex *q, const struct cs_emu_vertex *r)
+static bool zero_area(const struct clip_build *b, const struct clip_window *w,
+                      const struct cs_emu_vertex *p, const struct cs_emu_vertex *q,
+                      const struct cs_emu_vertex *r)
 {
     if (b->edge_flags || b->point_mode)
         return false;
-    return !memcmp(p->pos, q->pos, sizeof p->pos) || !memcmp(q->pos, r->pos, sizeof p->pos) ||
-           !memcmp(p->pos, r->pos, sizeof p->pos);
+    if (!memcmp(p->pos, q->pos, sizeof p->pos) || !memcmp(q->pos, r->pos, sizeof p->pos) ||
+        !memcmp(p->pos, r->pos, sizeof p->pos))
+        return true;
+    /* Corners computed by different recipes can differ in object space and still land on the
+     * same point of the host's grid: zero area there as well, the same nothing drawn, and the
+     * same llvmpipe bug when sent (regress/clip-degenerate-window-pieces, seed 9394: a
+     * reflection-mapped glRect lost a piece beside such ones).  A triangle the host clips is
+     * kept. */
+    double P[2], Q[2], R[2];
+    if (!w || !to_window(w, p->pos, P) || !to_window(w, q->pos, Q) || !to_window(w, r->pos, R))
+        return false;
+    return side(P, Q, R[0], R[1], w->snap) == 0;
 }
 
 /* One triangle of a decomposed primitive: tri[0..2] in the host's order, boundary[k] the edge
@@ -684,7 +695,7 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
             gen_vertex(b, d, r, tri, &s->v[s->poly[pc->first + k]], centre, prov, &gv[k],
                        back ? &gb[k] : NULL);
         for (unsigned k = 1; k + 1 < pc->count; k++) {
-            if (zero_area(b, &gv[0], &gv[k], &gv[k + 1]))
+            if (zero_area(b, d->window, &gv[0], &gv[k], &gv[k + 1]))
                 continue;
             unsigned corner[3] = { 0, k, k + 1 };
             for (int j = 0; j < 3; j++) {
