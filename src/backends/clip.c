@@ -773,7 +773,8 @@ static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct 
  * is asked to start on what it has (a fence: a flush without glFlush's copy to OSMesa's
  * buffer), so the next part is built while the last one is rasterized.  The first part is
  * small (the rasterizer idles until it is drawn), the next ones double up to
- * CLIP_PART_MAX vertices.  The pixels are those of one draw: parts are split only where the
+ * CLIP_PART_MAX vertices, and the last ones are small again (the rasterizer's work after
+ * the main thread is done).  The pixels are those of one draw: parts are split only where the
  * host's own draw has no state between primitives (independent primitives), and where
  * regrouping the runs cannot show (see part_prims).  CUBESHIM_CLIP_PARTS=0: one part per
  * draw, no fence (to measure what it buys). */
@@ -798,15 +799,18 @@ static unsigned part_prims(const struct cs_emu_prims *g, const struct clip_build
     return parts && g->n >= 4 * CLIP_PART_FIRST ? per : 0;
 }
 
-/* The length of part k starting at vertex `at`: whole primitives, and a short rest joins the
- * part before it. */
+/* The length of part k starting at vertex `at`: whole primitives, doubling from
+ * CLIP_PART_FIRST up to CLIP_PART_MAX and halving again towards the end (what is rasterized
+ * after the main thread is done is the last part), a short rest joining the part before it. */
 static size_t part_length(const struct cs_emu_prims *g, unsigned per, size_t at, unsigned k)
 {
+    size_t left = g->n - at;
     size_t want = k < 4 ? (size_t)CLIP_PART_FIRST << k : CLIP_PART_MAX;
     if (want > CLIP_PART_MAX)
         want = CLIP_PART_MAX;
+    if (want > left / 2 && left / 2 >= 2 * CLIP_PART_FIRST)
+        want = left / 2;
     want -= want % per;
-    size_t left = g->n - at;
     return left < want + CLIP_PART_FIRST ? left : want;
 }
 
