@@ -381,20 +381,70 @@ static bool uniform_tri(const struct clip_build *b, const struct clip_draw *d, c
  * only (its endpoints in canonical order and its points), so a neighbour sharing the edge
  * moves its points identically; the face boundary moves by a few 1/256 of a pixel. */
 
-/* Window position of an object-space point, rounded to the host's grid; false when the host
- * would clip the edge (then the points it makes are its own). */
-static bool to_window(const struct clip_window *w, const float obj[4], double out[2])
+/* Clip coordinates of an object-space point (GL 1.3 2.10: clip = P M obj). */
+static void to_clip(const struct clip_window *w, const float obj[4], double c[4])
 {
-    double c[4];
     for (int r = 0; r < 4; r++)
         c[r] = w->mvp[r] * obj[0] + w->mvp[4 + r] * obj[1] + w->mvp[8 + r] * obj[2] +
                w->mvp[12 + r] * obj[3];
-    if (!(c[3] > 0) || fabs(c[0]) > c[3] || fabs(c[1]) > c[3] || fabs(c[2]) > c[3])
-        return false;
+}
+
+/* Window position of clip coordinates, rounded to the host's grid. */
+static void clip_to_window(const struct clip_window *w, const double c[4], double out[2])
+{
     double x = (c[0] / c[3] + 1) * 0.5 * w->viewport[2] + w->viewport[0];
     double y = (c[1] / c[3] + 1) * 0.5 * w->viewport[3] + w->viewport[1];
     out[0] = nearbyint(x * w->snap) / w->snap;
     out[1] = nearbyint(y * w->snap) / w->snap;
+}
+
+/* Window position of an object-space point, rounded to the host's grid; false when the point
+ * is outside the view volume (the host clips there, see visible_part). */
+static bool to_window(const struct clip_window *w, const float obj[4], double out[2])
+{
+    double c[4];
+    to_clip(w, obj, c);
+    if (!(c[3] > 0) || fabs(c[0]) > c[3] || fabs(c[1]) > c[3] || fabs(c[2]) > c[3])
+        return false;
+    clip_to_window(w, c, out);
+    return true;
+}
+
+/* The part u in [lo, hi] of the edge pa + u (pb - pa) inside the view volume (GL 1.3 2.11:
+ * "-wc <= xc <= wc, -wc <= yc <= wc, -wc <= zc <= wc"), and the window positions of its ends,
+ * where the host's clipper cuts the edge (llvmpipe and softpipe clip every plane, no guard
+ * band): the triangle's edge the host rasterizes runs between those points.  The host
+ * computes them in float from the triangle's vertices, a piece's from the piece's: the same
+ * point up to float rounding, so the same on the 1/256 grid but at a rounding boundary.
+ * False when no part is inside. */
+static bool visible_part(const struct clip_window *w, const float *pa, const float *pb,
+                         double *lo, double *hi, double A[2], double B[2])
+{
+    double ca[4], cb[4];
+    to_clip(w, pa, ca);
+    to_clip(w, pb, cb);
+    *lo = 0;
+    *hi = 1;
+    for (int plane = 0; plane < 6; plane++) {
+        int axis = plane / 2;
+        double sign = plane & 1 ? -1 : 1;
+        double da = ca[3] + sign * ca[axis], db = cb[3] + sign * cb[axis];
+        if (da < 0 && db < 0)
+            return false;
+        if (da < 0)
+            *lo = fmax(*lo, da / (da - db));
+        else if (db < 0)
+            *hi = fmin(*hi, da / (da - db));
+    }
+    if (!(*lo < *hi))
+        return false;
+    double c[4];
+    for (int r = 0; r < 4; r++)
+        c[r] = ca[r] + *lo * (cb[r] - ca[r]);
+    clip_to_window(w, c, A);
+    for (int r = 0; r < 4; r++)
+        c[r] = ca[r] + *hi * (cb[r] - ca[r]);
+    clip_to_window(w, c, B);
     return true;
 }
 
@@ -470,20 +520,32 @@ static bool edge_window(const struct clip_window *w, const float *pa, const floa
     return to_window(w, p, out);
 }
 
+/* Points pt[0..n-1] (by u) on the edge pa-pb, moved along it where no sliver holds a pixel
+ * centre.  Only the part of the edge inside the view volume is drawn (visible_part): a point
+ * outside it is the host's to clip, and the slivers run from where the host cuts the edge
+ * (regress/clip-edge-point-zclipped, seed 5070: a vertex beyond the far plane). */
 static void place_on_edge(const struct clip_window *w, const float *pa, const float *pb,
                           struct clip_recipe **pt, size_t n)
 {
-    double A[2], B[2];
-    if (!edge_window(w, pa, pb, 0, A) || !edge_window(w, pa, pb, 1, B))
+    double A[2], B[2], lo, hi;
+    if (!visible_part(w, pa, pb, &lo, &hi, A, B))
         return;
     double len = hypot(B[0] - A[0], B[1] - A[1]);
     if (len * w->snap < 2)
         return;
-    double step = 1 / (len * w->snap), prev_u = 0, prev[2] = { A[0], A[1] };
+    double step = (hi - lo) / (len * w->snap), prev_u = lo, prev[2] = { A[0], A[1] };
+    /* A step along the major axis moves the rounded point across the line by `slope` of a
+     * grid step: a steep edge needs about 1/slope steps to try every offset (seed 5115: a
+     * point 0.002 px off an edge of slope 1/40 left a pixel centre 0.004 px inside). */
+    double dx = fabs(B[0] - A[0]), dy = fabs(B[1] - A[1]);
+    double slope = fmin(dx, dy) / fmax(dx, dy);
+    int reach = 12 + (int)fmin(64, ceil(1 / fmax(slope, 1.0 / 64)));
     for (size_t k = 0; k < n; k++) {
-        double u0 = pt[k]->u, next_u = k + 1 < n ? pt[k + 1]->u : 1, best = u0, P[2];
+        double u0 = pt[k]->u, next_u = k + 1 < n ? fmin(pt[k + 1]->u, hi) : hi, best = u0, P[2];
+        if (!(u0 > lo && u0 < hi))
+            continue;                 /* clipped away: the host makes its own point */
         bool found = false;
-        for (int j = 0; j <= 24; j++) {
+        for (int j = 0; j <= 2 * reach; j++) {
             double u = u0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * step;
             if (!(u > prev_u && u < next_u) || !edge_window(w, pa, pb, u, P))
                 continue;
@@ -643,6 +705,134 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
     return true;
 }
 
+/* ------------------------------------------------------------------------------------------ */
+/* Points splitting a line segment
+ *
+ * The host rasterizes an x-major segment (y-major alike) one pixel per column: GL 1.3 3.4.1's
+ * diamond exit, which llvmpipe draws as a parallelogram one pixel high, so column x's pixel is
+ * the row k with k <= y(x's centre) < k + 1, and a segment draws the pixel whose diamond it
+ * leaves.  A segment cut into pieces at the face boundaries must pick the same pixels, each
+ * from the piece whose face holds its centre:
+ *  - the piece that leaves a pixel's diamond draws it, so the split point must lie past the
+ *    exit of the last column before the boundary and before the exit of the first one after
+ *    it (regress/clip-line-split-diamond, seed 5960: a point between a centre and its exit
+ *    gave that pixel to the next piece and its face);
+ *  - the pieces run from the split point rounded to the host's 1/256 grid, a little off the
+ *    line: no column may see its row boundary between the line and the piece, and no piece
+ *    of a nearly diagonal segment may have the other major axis (regress/clip-line-split-row,
+ *    seed 5769).
+ * So the point moves, a grid step at a time, to the nearest place inside that interval where
+ * neither holds.  Segments the host clips are left alone.  Open: along a nearly diagonal
+ * segment every rounded position keeps about the same offset from the line, so when that
+ * offset is on the wrong side of a decision point no position helps (seed 6177, a row
+ * boundary 0.0009 px from a 45.01-degree line); the point then stays. */
+
+/* u of the point of the segment (clip coordinates ca -> cb) whose window coordinate `major`
+ * is `value` (the projective map inverted), or -1. */
+static double u_at(const struct clip_window *w, const double ca[4], const double cb[4], int major,
+                   double value)
+{
+    double ndc = (value - w->viewport[major]) / (0.5 * w->viewport[2 + major]) - 1;
+    double den = (cb[major] - ca[major]) - ndc * (cb[3] - ca[3]);
+    return den != 0 ? (ndc * ca[3] - ca[major]) / den : -1;
+}
+
+/* Does the piece q1-q2 of the line a-b pick another row than a-b in some column over its
+ * first `part` (0..1] from q1 (or column per row, y-major)?  The decision points are the
+ * column centres at integer rows. */
+static bool line_piece_flips(const double a[2], const double b[2], const double q1[2],
+                             const double q2[2], int major, double part, double snap)
+{
+    int minor = 1 - major;
+    double dq = q2[major] - q1[major];
+    if (dq == 0)
+        return false;
+    double end = q1[major] + part * dq;
+    double lo = fmin(q1[major], end), hi = fmax(q1[major], end);
+    for (double m = ceil(lo - 0.5) + 0.5; m <= hi; m += 1) {
+        double y = q1[minor] + (m - q1[major]) / dq * (q2[minor] - q1[minor]);
+        for (double k = floor(y) - 1; k <= y + 1; k += 1) {
+            double p[2];
+            p[major] = m;
+            p[minor] = k;
+            double d1 = side(a, b, p[0], p[1], snap), d2 = side(q1, q2, p[0], p[1], snap);
+            if ((d1 > 0) != (d2 > 0) || (d1 < 0) != (d2 < 0))
+                return true;
+        }
+    }
+    return false;
+}
+
+/* The host's major axis of a segment (llvmpipe: x when |dx| >= |dy|); a piece of a nearly
+ * diagonal segment may have the other one, and other pixels. */
+static int line_major(const double a[2], const double b[2])
+{
+    return fabs(b[0] - a[0]) >= fabs(b[1] - a[1]) ? 0 : 1;
+}
+
+/* Where the line a-b (travelling `dir` along `major`) leaves the diamond of column centre
+ * mc's pixel, along the major axis; no diamond met: mc itself. */
+static double diamond_exit(const double a[2], const double b[2], int major, double dir, double mc)
+{
+    int minor = 1 - major;
+    double slope = (b[minor] - a[minor]) / (b[major] - a[major]);
+    double y = a[minor] + (mc - a[major]) * slope, d = y - (floor(y) + 0.5);
+    if (fabs(d) >= 0.5)
+        return mc;
+    double lo = 0, hi = 0.5;               /* t + |d + slope dir t| grows with t: bisect */
+    for (int i = 0; i < 40; i++) {
+        double t = 0.5 * (lo + hi);
+        *(t + fabs(d + slope * dir * t) < 0.5 ? &lo : &hi) = t;
+    }
+    return mc + dir * hi;
+}
+
+/* The split points u[0..m-1] (increasing) of the segment pa-pb, placed as above. */
+static void place_on_segment(const struct clip_window *w, const float *pa, const float *pb,
+                             double *u, size_t m)
+{
+    double A[2], B[2], ca[4], cb[4];
+    if (!to_window(w, pa, A) || !to_window(w, pb, B))
+        return;
+    to_clip(w, pa, ca);
+    to_clip(w, pb, cb);
+    int major = line_major(A, B);
+    double len = B[major] - A[major], dir = len > 0 ? 1 : -1, g = 1 / w->snap;
+    if (fabs(len) < 1)
+        return;
+    double prev[2] = { A[0], A[1] }, prev_u = 0;
+    for (size_t k = 0; k < m; k++) {
+        double P[2], N[2], next_u = k + 1 < m ? u[k + 1] : 1;
+        if (!edge_window(w, pa, pb, u[k], P) || !edge_window(w, pa, pb, next_u, N))
+            return;
+        /* The columns before and after the boundary, and the interval their exits leave. */
+        double c1 = dir > 0 ? floor(P[major] - 0.5) + 0.5 : ceil(P[major] - 0.5) + 0.5;
+        double lo = diamond_exit(A, B, major, dir, c1) + 2 * g * dir;
+        double hi = diamond_exit(A, B, major, dir, c1 + dir) - 2 * g * dir;
+        double t0 = (P[major] - lo) * dir < 0 ? lo : (P[major] - hi) * dir > 0 ? hi : P[major];
+        t0 = nearbyint(t0 * w->snap) / w->snap;
+        for (int j = 0; j <= 512; j++) {
+            double t = t0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * g * dir;
+            if ((t - lo) * dir < 0 || (t - hi) * dir > 0)
+                continue;
+            double v = u_at(w, ca, cb, major, t);
+            if (!(v > prev_u && v < next_u) || !edge_window(w, pa, pb, v, P))
+                continue;
+            /* The piece to the next point only on its half near this one: the next point
+             * is placed after, as this one with the piece behind it checked whole. */
+            if (line_major(prev, P) == major && line_major(P, N) == major &&
+                !line_piece_flips(A, B, prev, P, major, 1, w->snap) &&
+                !line_piece_flips(A, B, P, N, major, k + 1 < m ? 0.5 : 1, w->snap)) {
+                u[k] = v;
+                break;
+            }
+        }
+        prev_u = u[k];
+        if (!edge_window(w, pa, pb, u[k], prev))
+            return;
+    }
+}
+
 static bool emit_segment(struct clip_build *b, const struct clip_draw *d, size_t i0, size_t i1)
 {
     size_t seg[2] = { i0, i1 };
@@ -662,6 +852,8 @@ static bool emit_segment(struct clip_build *b, const struct clip_draw *d, size_t
     size_t m = clip_split_segment(b->nunits, vdir(b, d, i0), vdir(b, d, i1), u + 1, face);
     u[0] = 0;
     u[m + 1] = 1;
+    if (d->window)
+        place_on_segment(d->window, d->v[i0].pos, d->v[i1].pos, u + 1, m);
     /* A segment is the triangle (i0, i1, i1) for the recipes: provoking vertex i1. */
     size_t tri[3] = { i0, i1, i1 };
     for (size_t k = 0; k <= m; k++) {
@@ -960,9 +1152,14 @@ static bool walk_connected(struct walk *w)
                 return false;
         return true;
     case GL_QUAD_STRIP:
-        for (size_t i = 0; i + 3 < n; i += 2)
-            if (!tri(w, i + 2, i, i + 3, 1, 0, 1) || !tri(w, i, i + 1, i + 3, 1, 1, 0))
+        for (size_t i = 0; i + 3 < n; i += 2) {
+            bool ok = d->strip_013 ? tri(w, i, i + 1, i + 3, 1, 1, 0) &&
+                                         tri(w, i + 2, i, i + 3, 1, 0, 1)
+                                   : tri(w, i + 2, i, i + 3, 1, 0, 1) &&
+                                         tri(w, i, i + 1, i + 3, 1, 1, 0);
+            if (!ok)
                 return false;
+        }
         return true;
     case GL_POLYGON:
         for (size_t i = 0; i + 2 < n; i++)
