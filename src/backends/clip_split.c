@@ -842,8 +842,18 @@ static bool setup(struct clip_split *s, unsigned nunits, const float *const dir[
         clip_classify(nunits, dir[i], &w->cls[i]);
         pos |= w->cls[i].pos;
         neg |= w->cls[i].neg;
-        for (unsigned p = 0; p < w->nplanes; p++)
-            w->f[i][p] = plane_value(dir[i], p);
+        for (unsigned u = 0; u < nunits; u++) {
+            /* plane_value of the unit's six planes, planes[] spelled out: d[a] + sb d[b]
+             * with sb = -1 is d[a] - d[b] exactly. */
+            const float *d = dir[i] + 3 * u;
+            double x = d[0], y = d[1], z = d[2], *f = w->f[i] + CLIP_UNIT_PLANES * u;
+            f[0] = x - y;
+            f[1] = x + y;
+            f[2] = x - z;
+            f[3] = x + z;
+            f[4] = y - z;
+            f[5] = y + z;
+        }
     }
     w->m = 0;
     for (unsigned p = 0; p < w->nplanes; p++)
