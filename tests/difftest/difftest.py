@@ -6,6 +6,7 @@
                        [--batch B] [--out DIR] [--shrink] [--driver softpipe|llvmpipe]
     difftest.py replay --exe EXE --launcher L [--backend clip] FILE.seq...
     difftest.py shrink --exe EXE --launcher L [--backend clip] --seed S [--save NAME --why TEXT]
+    difftest.py report [--seeds-max K] DIR...      # the merged report of runs' --out DIRs
 
 The same sequences (tests/difftest/cubeshim-difftest, a seed each) run on the raw host and
 through `cubeshim --backend B`; every op's glGetError list, every query result and the final
@@ -36,6 +37,7 @@ Exit 0 when no failure, 1 otherwise, 77 when the backend is not built (the layer
 import argparse
 import fnmatch
 import base64
+import json
 import os
 import re
 import subprocess
@@ -654,22 +656,59 @@ def save_reproducer(path, fields, lines):
         f.write('\n'.join(lines) + '\n')
 
 
-def report(a, runner, judge, counts, results, secs):
+def write_results(path, counts, results, secs):
+    """OUT/results.tsv: the counts per class and every divergent sequence, one per line (what
+    `difftest.py report` merges: a long run goes in chunks, scripts/difftest --chunk)."""
+    with open(path + '.tmp', 'w') as f:
+        f.write('# counts\t%s\t%.1f\n' % (json.dumps(counts, sort_keys=True), secs))
+        for s, cls, where, desc, sig in results:
+            f.write('%d\t%s\t%s\t%s\t%s\n' % (s, cls, where, sig,
+                                                desc.replace('\t', ' ').replace('\n', ' ')))
+    os.replace(path + '.tmp', path)
+
+
+def read_results(path):
+    """(counts, results, secs) of a results.tsv; None when it is missing or incomplete."""
+    try:
+        with open(path) as f:
+            lines = f.read().splitlines()
+    except OSError:
+        return None
+    if not lines or not lines[0].startswith('# counts\t'):
+        return None
+    _, counts, secs = lines[0].split('\t')
+    results = []
+    for l in lines[1:]:
+        s, cls, where, sig, desc = l.split('\t', 4)
+        results.append((int(s), cls, int(where) if where.isdigit() else where, desc, sig))
+    return json.loads(counts), results, float(secs)
+
+
+def print_groups(counts, results, secs, b, seeds_max=40):
     total = sum(counts.values())
     print('%d sequences in %.1f s (%.1f ms each, raw and %s side by side): %s' % (
-        total, secs, 1000 * secs / max(total, 1), side_b(a),
+        total, secs, 1000 * secs / max(total, 1), b,
         ', '.join('%s %d' % kv for kv in sorted(counts.items()))))
     groups = {}
     for r in results:
         groups.setdefault((r[1], r[4]), []).append(r)
-    fails = [r for r in results if not r[1].startswith('host-')]
     print('%d kinds of divergence:' % len(groups))
-    for (cls, sig), rs in sorted(groups.items(), key=lambda kv: -len(kv[1])):
+    for (cls, sig), rs in sorted(groups.items(), key=lambda kv: (-len(kv[1]), kv[0])):
         s, _, where, desc, _ = rs[0]
         print('  %-16s %-48s %5d  e.g. seed %d at %s: %s' % (cls, sig, len(rs), s, where,
                                                            desc[:160]))
         if not cls.startswith('host-'):
-            print('      seeds: ' + ' '.join(str(r[0]) for r in rs[:40]))
+            print('      seeds: ' + ' '.join(str(r[0]) for r in rs[:seeds_max or None]))
+    return groups
+
+
+def report(a, runner, judge, counts, results, secs):
+    total = sum(counts.values())
+    if a.out:
+        os.makedirs(a.out, exist_ok=True)
+        write_results(os.path.join(a.out, 'results.tsv'), counts, results, secs)
+    groups = print_groups(counts, results, secs, side_b(a))
+    fails = [r for r in results if not r[1].startswith('host-')]
     shrunk, last_reproducer = 0, None
     for (cls, sig), rs in sorted(groups.items(), key=lambda kv: -len(kv[1])):
         if not a.shrink or cls.startswith('host-') or shrunk >= a.shrink_max:
@@ -824,12 +863,38 @@ def cmd_shrink(a):
     return 1
 
 
+def cmd_report(a):
+    """The merged report of the runs whose --out directories (or results.tsv files) are given."""
+    counts, results, secs, missing = {}, [], 0.0, []
+    for path in a.files:
+        got = read_results(os.path.join(path, 'results.tsv') if os.path.isdir(path) else path)
+        if got is None:
+            missing.append(path)
+            continue
+        for k, v in got[0].items():
+            counts[k] = counts.get(k, 0) + v
+        results += got[1]
+        secs += got[2]
+    if not a.files or len(missing) == len(a.files):
+        print('cubeshim: error: difftest.py report: no results.tsv in %s' % (' '.join(a.files) or
+                                                                             'no directory given'))
+        return 2
+    results.sort(key=lambda r: r[0])
+    print_groups(counts, results, secs, a.backend, a.seeds_max)
+    for m in missing:
+        print('incomplete: no finished run in %s' % m)
+    fails = [r for r in results if not r[1].startswith('host-')]
+    print('PASS' if not fails and not missing else 'FAIL: %d diverging sequences%s' % (
+        len(fails), ', %d runs missing' % len(missing) if missing else ''))
+    return 1 if fails or missing else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('command', choices=('run', 'replay', 'shrink'))
+    ap.add_argument('command', choices=('run', 'replay', 'shrink', 'report'))
     ap.add_argument('files', nargs='*')
-    ap.add_argument('--exe', required=True)
-    ap.add_argument('--launcher', required=True)
+    ap.add_argument('--exe')
+    ap.add_argument('--launcher')
     ap.add_argument('--backend', default='clip')
     ap.add_argument('--force-backend', action='store_true', help='replay: ignore the files\' backend')
     ap.add_argument('--fault', help='the other side is the raw host with tests/difftest/fault.c '
@@ -855,10 +920,15 @@ def main():
     ap.add_argument('--stop-after', type=int, default=0, help='stop after this many failures')
     ap.add_argument('--reproducer-max', type=int, default=0)
     ap.add_argument('--reproducer-has')
+    ap.add_argument('--seeds-max', type=int, default=40,
+                    help='report: seeds listed per kind (0: all)')
     a = ap.parse_intermixed_args()
     a.gen_args = ['--exact-filtering'] if a.exact_filtering else []
+    if a.command != 'report' and not (a.exe and a.launcher):
+        ap.error('%s needs --exe and --launcher' % a.command)
     try:
-        return {'run': cmd_run, 'replay': cmd_replay, 'shrink': cmd_shrink}[a.command](a)
+        return {'run': cmd_run, 'replay': cmd_replay, 'shrink': cmd_shrink,
+                'report': cmd_report}[a.command](a)
     except BackendMissing as e:
         print('SKIP: ' + str(e))
         return SKIP

@@ -145,8 +145,48 @@ def test_profile_shrink(runner):
           [True] * len(kept))
 
 
+def test_results_merge():
+    """A long run goes in chunks (scripts/difftest --chunk): each chunk's results.tsv holds its
+    counts and every divergent sequence; `report` adds them up, every seed kept."""
+    import contextlib
+    import io
+    import tempfile
+    a = (5, 'backend', 'image', '1 differ (max 9/255)\twith a tab', 'image:pixels')
+    b = (7, 'host-deviation:D5', 12, 'EndList: raw "e=INVALID_OPERATION", other "e=0"',
+         'EndList e=INVALID_OPERATION/e=0')
+    c = (13, 'backend', 'image', '2 differ', 'image:pixels')
+    with tempfile.TemporaryDirectory() as d:
+        one, two = os.path.join(d, 'one.tsv'), os.path.join(d, 'two.tsv')
+        dt.write_results(one, {'ok': 3, 'backend': 1, 'host-deviation:D5': 1}, [a, b], 2.0)
+        dt.write_results(two, {'ok': 4, 'backend': 1}, [c], 3.0)
+        got = dt.read_results(one)
+        check('results.tsv keeps the counts', got[0], {'ok': 3, 'backend': 1, 'host-deviation:D5': 1})
+        check('results.tsv keeps every divergence (op index as a number, tabs flattened)', got[1],
+              [(5, 'backend', 'image', '1 differ (max 9/255) with a tab', 'image:pixels'), b])
+        open(os.path.join(d, 'cut.tsv'), 'w').write('5\tbackend\timage\t...\n')
+        check('a results.tsv without its counts line is not a finished run',
+              dt.read_results(os.path.join(d, 'cut.tsv')), None)
+
+        class A:
+            files, backend, seeds_max = [one, two], 'clip', 0
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            rc = dt.cmd_report(A)
+        text = out.getvalue()
+        check('report adds the chunks up', text.split(':')[0], '10 sequences in 5.0 s (500.0 ms each, raw and clip side by side)')
+        check('report lists every seed of a kind across chunks', 'seeds: 5 13' in text, True)
+        check('report fails on the layer\'s divergences', (rc, text.splitlines()[-1]),
+              (1, 'FAIL: 2 diverging sequences'))
+        A.files = [one, os.path.join(d, 'missing')]
+        with contextlib.redirect_stdout(io.StringIO()) as out:
+            rc = dt.cmd_report(A)
+        check('report says which run is missing', ('incomplete: no finished run in %s' %
+                                                   A.files[1]) in out.getvalue(), True)
+
+
 def main():
     test_d6()
+    test_results_merge()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
         test_profile_check(runner)
