@@ -277,12 +277,15 @@ def triggers(native):
         if compiling and mode == 'GL_COMPILE_AND_EXECUTE':
             # D5 (README): a draw that brings a vertex attribute (or a larger size) the previous
             # draw of the list did not have makes the list's next command report
-            # INVALID_OPERATION; an array draw's next commands are its own (dt_draw.c sets the
-            # current values it left indeterminate back), so the error lands on the draw's op
+            # INVALID_OPERATION, and the host's Begin/End errors are wrong from then on; an
+            # array draw's next commands are its own (dt_draw.c sets the current values it left
+            # indeterminate back), and so are a BadInBegin's (its forbidden call comes after its
+            # glNormal3f and glVertex3f), so the error lands on the draw's op
             fmt = draw_format(w)
             if fmt is not None:
                 if last_fmt is not None and any(n > last_fmt.get(a, 0) for a, n in fmt.items()):
-                    t.setdefault('D5', k if restores_current(w) else k + 1)
+                    own = restores_current(w) or w[0] == 'BadInBegin'
+                    t.setdefault('D5', k if own else k + 1)
                 last_fmt = fmt
         if w[0] == 'NewList' and ok:
             compiling, mode, last_fmt = True, w[2] if len(w) > 2 else '', None
