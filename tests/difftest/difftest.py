@@ -26,7 +26,8 @@ image are compared.  The rules (README.md says why):
   D2 a bordered TexImage/CopyTexImage that succeeded, D3 a cube proxy TexImage2D compiled into
   a display list, D4 an empty face's TEXTURE_INTERNAL_FORMAT (raw says GL_RGBA, the spec 1),
   D5 Mesa's spurious INVALID_OPERATION in a COMPILE_AND_EXECUTE list, D6 the value Mesa's
-  GetTexLevelParameterfv writes when it fails (both found by this tester, README) —
+  GetTexLevelParameterfv writes when it fails, D7 a face level's texels Mesa lost when the
+  object's level 0 was specified (all three found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
@@ -329,6 +330,20 @@ def d6(raw_item, other_item):
     return e1 == e2 and e1 != 'e=0' and v1 != '' and v2 == ''
 
 
+def d7(native, where, raw_item, other_item):
+    """D7 (README, found by this tester): a GetTexImage of a face level >= 1 that the native
+    run's notes (dt_judge.c) mark as possibly lost by Mesa 22.3 when a level-0 image that does
+    not fit it was specified on the object (OpenGL 1.3, 3.8.1: a TexImage2D defines "the image
+    indicated by level" of its target, no other); both sides return the same size, without
+    error, with other bytes."""
+    op, r1 = raw_item
+    _, r2 = other_item
+    if op.split()[0] != 'GetTexImage' or (where, 'D7') not in native.notes:
+        return False
+    b1, b2 = r1.split(' hash=')[0], r2.split(' hash=')[0]
+    return b1 == b2 and b1.startswith('e=0 bytes=')
+
+
 def classify(where, raw, other, native, masks=None, b_is_native=False):
     """'ok', 'host-deviation:Dn', 'backend', 'layer', 'three-way', 'native' or 'crash'.
     masks = (raw, other, native) mask images, for an image item.  When B is the native backend
@@ -351,6 +366,8 @@ def classify(where, raw, other, native, masks=None, b_is_native=False):
         return 'host-deviation:D4'
     if where != 'image' and d6(r_item, o_item) and (n_eq_o or b_is_native):
         return 'host-deviation:D6'
+    if where != 'image' and d7(native, where, r_item, o_item) and (n_eq_r or b_is_native):
+        return 'host-deviation:D7'       # native passes Mesa's lost texels through
     found = triggers(native)
     at = len(raw.ops) if where == 'image' else where
     if found.get('D5', at + 1) <= at:

@@ -61,6 +61,10 @@ int dt_exec(const struct dt_op *op, const struct dt_exec_opts *o, struct dt_buf 
 void dt_exec_reset(const struct dt_exec_opts *o);       /* per-sequence executor state */
 int dt_is_draw(const char *name);
 void dt_note_draw(const struct dt_exec_opts *o, int opno, FILE *out);
+void dt_note_reset(void);                /* D7 notes (dt_judge.c): per sequence */
+void dt_note_before(const struct dt_exec_opts *o, const struct dt_op *op, int compiling, int opno,
+                    FILE *out);
+void dt_note_after(const struct dt_exec_opts *o, const struct dt_op *op, int compiling, int failed);
 int dt_cube_complete(void);             /* the active unit's bound cube map, per the spec */
 
 /* ---- --check-profile: where a sequence samples a cube outside the exact-filtering profile ---- */

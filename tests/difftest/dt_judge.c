@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /** \file dt_judge.c — notes for the harness's classification: a draw with an incomplete cube map
- * enabled beside another texture target, where Mesa is known to deviate.
+ * enabled beside another texture target (D1), and a GetTexImage of a face level whose contents
+ * Mesa lost when the object's level 0 was specified (D7), where Mesa is known to deviate.
  *
  * conformance/expectations.txt: "Mesa samples the enabled 2D texture when the enabled cube map
  * is incomplete, instead of acting as if texturing were disabled".  OpenGL 1.2.1, 3.8.10: "If
@@ -14,6 +15,8 @@
  */
 #define GL_GLEXT_PROTOTYPES 1
 #include "dt.h"
+
+#include <string.h>
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -86,6 +89,132 @@ void dt_note_draw(const struct dt_exec_opts *o, int opno, FILE *out)
             fprintf(out, "N %d D1 unit=%d\n", opno, u);
     }
     glActiveTexture((GLenum)active);
+    while (glGetError() != GL_NO_ERROR) {
+    }
+}
+
+/* ---- D7 (README, found by this tester) ----
+ *
+ * OpenGL 1.3, 3.8.1: TexImage2D defines one image, "the image indicated by level" of "the
+ * target"; nothing in it changes another level or another face.  Mesa 22.3 keeps an object's
+ * images in one storage it sizes from the first image it saw; when a level-0 image (any face)
+ * does not fit it -- another internal format, or a size that level 1.. do not halve from -- the
+ * storage is replaced and the images of levels >= 1 that were in it read back zeros or garbage
+ * (GetTexImage), though their TEXTURE_WIDTH and INTERNAL_FORMAT are unchanged.  Clip keeps each
+ * face in its own host texture, so another face's levels keep their texels: the spec's answer.
+ * The judge records, when a level-0 TexImage2D/CopyTexImage2D of a face succeeds, each image of
+ * levels >= 1 of the bound cube (any face) that does not fit it as "may be lost", until that
+ * image is specified again or the object deleted, and prints `N <op> D7` before a GetTexImage of
+ * one of them. */
+
+#define DT_D7_LEVELS 13
+#define DT_D7_MAX 128
+
+struct lost { GLuint tex; GLenum face; GLint level; };
+static struct lost lost[DT_D7_MAX];
+static int n_lost;
+static struct level before[6][DT_D7_LEVELS];
+static int have_before;
+
+static int is_face(GLenum t)
+{
+    return t >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && t <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
+}
+
+static GLuint bound_cube(void)
+{
+    GLint b = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_CUBE_MAP, &b);
+    return (GLuint)b;
+}
+
+static int specifies_face(const struct dt_op *op)
+{
+    return (!strcmp(op->name, "TexImage2D") || !strcmp(op->name, "CopyTexImage2D")) &&
+           op->n >= 2 && is_face((GLenum)op->i[0]);
+}
+
+static int find_lost(GLuint tex, GLenum face, GLint level)
+{
+    for (int k = 0; k < n_lost; k++)
+        if (lost[k].tex == tex && lost[k].face == face && lost[k].level == level)
+            return k;
+    return -1;
+}
+
+static void forget(int k)
+{
+    if (k >= 0)
+        lost[k] = lost[--n_lost];
+}
+
+void dt_note_reset(void)
+{
+    n_lost = 0;
+    have_before = 0;
+}
+
+/* Before an op: the note of a GetTexImage (a query executes at once, GL 1.3 5.4), and the
+ * images a level-0 face specification may make Mesa lose.  compiling: 0, or the list's mode.
+ * Under GL_COMPILE_AND_EXECUTE the judge makes no query (D5: a query there moves Mesa's
+ * spurious error) and so notes nothing; what a list does when called is not followed either. */
+void dt_note_before(const struct dt_exec_opts *o, const struct dt_op *op, int compiling, int opno,
+                    FILE *out)
+{
+    have_before = 0;
+    if (!o->notes || compiling == GL_COMPILE_AND_EXECUTE)
+        return;
+    if (!strcmp(op->name, "GetTexImage") && op->n >= 2 && is_face((GLenum)op->i[0]) &&
+        op->i[1] >= 1 && find_lost(bound_cube(), (GLenum)op->i[0], (GLint)op->i[1]) >= 0)
+        fprintf(out, "N %d D7\n", opno);
+    if (specifies_face(op) && op->i[1] == 0 && !compiling) {
+        for (GLenum f = 0; f < 6; f++)
+            for (GLint lv = 1; lv < DT_D7_LEVELS; lv++)
+                before[f][lv] = level_of(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, lv);
+        have_before = 1;
+    }
+    while (glGetError() != GL_NO_ERROR) {
+    }
+}
+
+static int fits(struct level l, struct level base, GLint lv)
+{
+    GLint w = base.w >> lv, h = base.h >> lv;
+    return l.fmt == base.fmt && l.w == (w < 1 ? 1 : w) && l.h == (h < 1 ? 1 : h);
+}
+
+/* After it, with whether it raised an error: what it specified or deleted is no longer lost. */
+void dt_note_after(const struct dt_exec_opts *o, const struct dt_op *op, int compiling, int failed)
+{
+    if (!o->notes || failed || compiling == GL_COMPILE_AND_EXECUTE)
+        return;
+    /* GL 1.3 5.4: DeleteTextures is not compiled, it executes at once */
+    if (compiling && strcmp(op->name, "DeleteTextures"))
+        return;
+    if (!strcmp(op->name, "DeleteTextures")) {
+        for (int a = 0; a < op->n && a < 8; a++)
+            for (int k = n_lost - 1; k >= 0; k--)
+                if (lost[k].tex == (GLuint)op->i[a])
+                    forget(k);
+        return;
+    }
+    if (!specifies_face(op))
+        return;
+    GLuint tex = bound_cube();
+    GLenum face = (GLenum)op->i[0];
+    forget(find_lost(tex, face, (GLint)op->i[1]));
+    if (op->i[1] == 0 && have_before) {
+        struct level base = level_of(face, 0);
+        for (GLenum f = 0; f < 6; f++)
+            for (GLint lv = 1; lv < DT_D7_LEVELS; lv++) {
+                struct level l = before[f][lv];
+                GLenum which = GL_TEXTURE_CUBE_MAP_POSITIVE_X + f;
+                if (l.w > 0 && !fits(l, base, lv) && find_lost(tex, which, lv) < 0 &&
+                    n_lost < DT_D7_MAX)
+                    lost[n_lost++] = (struct lost){ tex, which, lv };
+            }
+    }
+    have_before = 0;
     while (glGetError() != GL_NO_ERROR) {
     }
 }

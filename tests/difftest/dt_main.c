@@ -18,6 +18,7 @@
  *   S <seed>
  *   <k> <op line> | e=<errors> [results]      every glGetError after the op, then what it read
  *   N <k> D1 unit=<u>                         --notes: see dt_judge.c
+ *   N <k> D7                                  --notes: a GetTexImage of an image Mesa may have lost
  *   X <seed> signal|exit <n>                  the sequence's process died (one per sequence)
  *   I <w> <h> <base64 of zlib-compressed RGBA rows, bottom row first>
  *   E <seed>
@@ -105,7 +106,7 @@ static const char *error_name(GLenum e)
 }
 
 /* Every error flag the GL has set (GL may keep several), in the order it returns them. */
-static void print_errors(FILE *out)
+static int print_errors(FILE *out)
 {
     GLenum e;
     int n = 0;
@@ -120,9 +121,11 @@ static void print_errors(FILE *out)
     }
     if (!n)
         fputs("0", out);
+    return n;
 }
 
-/* One op line: notes, the op, its errors, its results.  *compiling follows NewList/EndList. */
+/* One op line: notes, the op, its errors, its results.  *compiling follows NewList/EndList
+ * (with --notes, the list's mode: GL_COMPILE or GL_COMPILE_AND_EXECUTE). */
 static void run_line(const struct options *o, int k, const char *line, int *compiling)
 {
     struct dt_op op;
@@ -136,17 +139,25 @@ static void run_line(const struct options *o, int k, const char *line, int *comp
     }
     if (!*compiling && dt_is_draw(op.name))
         dt_note_draw(&o->x, k, stdout);
+    dt_note_before(&o->x, &op, *compiling, k, stdout);
     dt_exec(&op, &o->x, &res);
     printf("%d %s | ", k, line);
     GLint mode = 0;
-    print_errors(stdout);
+    int failed = print_errors(stdout);
     printf("%s\n", res.p);
     dt_buf_free(&res);
+    dt_note_after(&o->x, &op, *compiling, failed);
     /* whether a list is being compiled, as the GL itself says (a query executes at once) */
     glGetIntegerv(GL_LIST_INDEX, &mode);
     while (glGetError() != GL_NO_ERROR) {
     }
     *compiling = mode != 0;
+    if (*compiling && o->x.notes) {      /* the notes tell GL_COMPILE from COMPILE_AND_EXECUTE */
+        glGetIntegerv(GL_LIST_MODE, &mode);
+        while (glGetError() != GL_NO_ERROR) {
+        }
+        *compiling = (int)mode;
+    }
 }
 
 static int run_sequence(const struct options *o, uint64_t seed, char *text)
@@ -155,6 +166,7 @@ static int run_sequence(const struct options *o, uint64_t seed, char *text)
     if (!c)
         return 0;
     dt_exec_reset(&o->x);
+    dt_note_reset();
     while (glGetError() != GL_NO_ERROR) {
     }
     printf("S %llu\n", (unsigned long long)seed);

@@ -60,6 +60,72 @@ def test_d6():
                      seq(iv + ' | e=INVALID_ENUM v=')), 'layer')
 
 
+def test_d5_bad_in_begin():
+    """D5: a BadInBegin that itself brings the list's new attribute (glNormal3f after a glRect's
+    glVertex2f): its forbidden call is the command after it, inside the op."""
+    lines = ['NewList 1 GL_COMPILE_AND_EXECUTE | e=0', 'Rect -0.2 -0.8 0.6 0.3 | e=0']
+    raw = seq(*lines, 'BadInBegin ActiveTexture | e=0 v=')
+    spec = seq(*lines, 'BadInBegin ActiveTexture | e=INVALID_OPERATION v=')
+    check('D5: BadInBegin bringing a normal after a glRect', classified(raw, spec, raw),
+          'host-deviation:D5')
+    plain = ['NewList 1 GL_COMPILE_AND_EXECUTE | e=0']
+    check('D5 needs the new attribute: a BadInBegin first in its list',
+          classified(seq(*plain, 'BadInBegin ActiveTexture | e=0 v='),
+                     seq(*plain, 'BadInBegin ActiveTexture | e=INVALID_OPERATION v='),
+                     seq(*plain, 'BadInBegin ActiveTexture | e=0 v=')), 'backend')
+
+
+def with_notes(s, notes):
+    s.notes = list(notes)
+    return s
+
+
+def test_d7():
+    """D7: a GetTexImage the native run's notes mark as an image Mesa may have lost."""
+    q = 'GetTexImage GL_TEXTURE_CUBE_MAP_NEGATIVE_X 1 GL_RGBA GL_UNSIGNED_BYTE'
+    spec = seq(q + ' | e=0 bytes=16 hash=130776d789eb43c5')
+    lost = seq(q + ' | e=0 bytes=16 hash=88201fb960ff6465')
+    noted = with_notes(seq(q + ' | e=0 bytes=16 hash=88201fb960ff6465'), [(0, 'D7')])
+    check('D7: raw and native lost the texels, B kept them', classified(lost, spec, noted),
+          'host-deviation:D7')
+    check('D7 needs the note', classified(lost, spec, lost), 'backend')
+    check('D7 needs native to agree with the raw host (its texels are the host\'s)',
+          classified(lost, spec, with_notes(seq(q + ' | e=0 bytes=16 hash=1'), [(0, 'D7')])),
+          'three-way')
+    short = seq(q + ' | e=0 bytes=4 hash=130776d789eb43c5')
+    check('D7 needs the same size', classified(lost, short, noted), 'backend')
+
+
+def test_d7_notes(runner):
+    """dt_judge.c: where the program notes D7 (a level-0 image that does not fit the object's
+    images of levels >= 1), run on the raw host."""
+    nx1 = 'TexImage2D GL_TEXTURE_CUBE_MAP_NEGATIVE_X 1 GL_ALPHA 2 2 0 GL_RGBA GL_UNSIGNED_BYTE 834'
+    nz0 = 'TexImage2D GL_TEXTURE_CUBE_MAP_NEGATIVE_Z 0 GL_RGBA 4 4 0 GL_RGBA GL_UNSIGNED_BYTE 490'
+    get = 'GetTexImage GL_TEXTURE_CUBE_MAP_NEGATIVE_X 1 GL_RGBA GL_UNSIGNED_BYTE'
+    cases = [
+        ('D7 note: another format at level 0', [nx1, nz0, get], [(2, 'D7')]),
+        ('D7 note: none before the level-0 image', [nx1, get, nz0], []),
+        ('D7 note: none when level 0 fits', [nx1, nz0.replace('GL_RGBA 4', 'GL_ALPHA 4'), get], []),
+        ('D7 note: another size at level 0', [nx1, nz0.replace('GL_RGBA 4 4', 'GL_ALPHA 8 8'),
+                                              get], [(2, 'D7')]),
+        ('D7 note: none after the image is specified again', [nx1, nz0, nx1, get], []),
+        ('D7 note: none for another object', [nx1, nz0, 'BindTexture GL_TEXTURE_CUBE_MAP 4', get],
+         []),
+        ('D7 note: none after the object is deleted',
+         ['BindTexture GL_TEXTURE_CUBE_MAP 3', nx1, nz0, 'DeleteTextures 3',
+          'BindTexture GL_TEXTURE_CUBE_MAP 3', get], []),
+        ('D7 note: a level-0 image compiled, not executed', [nx1, 'NewList 1 GL_COMPILE', nz0,
+                                                            'EndList', get], []),
+        ('D7 note: the query inside a GL_COMPILE list', [nx1, nz0, 'NewList 1 GL_COMPILE', get],
+         [(3, 'D7')]),
+    ]
+    texts = ['# seed: %d\n%s' % (i, '\n'.join(c[1])) for i, c in enumerate(cases)]
+    got = runner.replay('raw', texts, ['--notes', '--no-image'])[0]
+    for i, (name, _, want) in enumerate(cases):
+        s = got.get(i)
+        check(name, None if s is None else [n for n in s.notes if n[1] == 'D7'], want)
+
+
 CUBE = ['BindTexture GL_TEXTURE_CUBE_MAP 1'] + [
     'TexImage2D GL_TEXTURE_CUBE_MAP_%s 0 GL_RGBA 8 8 0 GL_RGBA GL_UNSIGNED_BYTE %d' % (f, 11 * k)
     for k, f in enumerate(('POSITIVE_X', 'NEGATIVE_X', 'POSITIVE_Y', 'NEGATIVE_Y', 'POSITIVE_Z',
@@ -147,8 +213,11 @@ def test_profile_shrink(runner):
 
 def main():
     test_d6()
+    test_d5_bad_in_begin()
+    test_d7()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
+        test_d7_notes(runner)
         test_profile_check(runner)
         test_profile_shrink(runner)
     print('%d checks failed' % len(failures) if failures else 'PASS')
