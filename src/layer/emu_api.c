@@ -619,6 +619,44 @@ static void reissue_current(struct cs_context *c)
     cs_emu_lists_resume(c);
 }
 
+/* The cube a popped frame binds again, when the one it saved was deleted since.  GL 1.3,
+ * table 6.15: TEXTURE_BINDING_CUBE_MAP is in the texture attribute group, a name: restoring it
+ * is binding that name, as Mesa does (its PopAttrib binds the saved name, then sets the saved
+ * parameters on what is bound).  3.8.12: "If the texture name is unused ... a new texture
+ * object is created", empty, with the saved parameters; a name since bound to another target
+ * cannot be bound to this one (INVALID_OPERATION, which Mesa's pop drops), so the binding of
+ * the moment stays (seeds 860 2740 8536). */
+static struct cs_texture *rebound_cube(struct cs_context *c, GLuint name, struct cs_texture *now)
+{
+    struct cs_texture *t = cs_texture_get(&c->share->textures, name);
+    struct emu_tex *x = emu_tex_of(t);
+    emu_share_name_used(emu(c), name);
+    if (!t || (t->target >= 0 && t->target != CS_TARGET_CUBE) ||
+        (t->target < 0 && x && x->host_target))
+        return now;
+    cs_texture_set_target(t, CS_TARGET_CUBE);
+    cs_emu_texture(c, t);                  /* host objects exist from now */
+    return t;
+}
+
+static void rebind_deleted_cubes(struct cs_context *c)
+{
+    int d = c->st.attrib_depth;
+    if (d <= 0 || !c->st.attrib || !(c->st.attrib[d - 1].mask & GL_TEXTURE_BIT))
+        return;
+    struct cs_attrib_frame *f = &c->st.attrib[d - 1];
+    pthread_mutex_lock(&c->share->lock);
+    for (unsigned u = 0; u < CS_MAX_UNITS; u++) {
+        struct cs_texture *saved = f->unit[u].bound[CS_TARGET_CUBE];
+        if (!saved || !saved->name || saved->named)
+            continue;
+        struct cs_texture *t = rebound_cube(c, saved->name, c->st.unit[u].bound[CS_TARGET_CUBE]);
+        emu_cube_params_retarget(c, saved, t);
+        cs_state_bind_unit_to(&f->unit[u], CS_TARGET_CUBE, t);
+    }
+    pthread_mutex_unlock(&c->share->lock);
+}
+
 static void GLAPIENTRY emu_glPopAttrib(void)
 {
     struct cs_context *c = cs_ctx();
@@ -636,6 +674,7 @@ static void GLAPIENTRY emu_glPopAttrib(void)
     if (cs_host_error_after(c) == 0) {
         if (mask & GL_CURRENT_BIT)
             reissue_current(c);
+        rebind_deleted_cubes(c);
         /* The saved objects' parameters first: the shadow frame still holds them. */
         emu_cube_params_pop(c);
         if (cs_state_pop_attrib(&c->st))

@@ -287,6 +287,16 @@ void emu_cube_params_pop(struct cs_context *c)
     free(f);
 }
 
+void emu_cube_params_retarget(struct cs_context *c, const struct cs_texture *from,
+                              struct cs_texture *to)
+{
+    int d = c->st.attrib_depth - 1;
+    struct emu_param_frame *f = d >= 0 && d < CS_MAX_ATTRIB_DEPTH ? emu(c)->param_frame[d] : NULL;
+    for (size_t i = 0; f && i < f->n; i++)
+        if (f->cube[i].t == from)
+            f->cube[i].t = to;
+}
+
 void emu_cube_params_free(struct cs_context *c)
 {
     for (int d = 0; d < CS_MAX_ATTRIB_DEPTH; d++) {
