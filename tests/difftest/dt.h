@@ -60,6 +60,7 @@ struct dt_exec_opts {
 int dt_exec(const struct dt_op *op, const struct dt_exec_opts *o, struct dt_buf *res);
 void dt_exec_reset(const struct dt_exec_opts *o);       /* per-sequence executor state */
 int dt_is_draw(const char *name);
+extern int dt_exec_compiling;              /* set by the caller: a list is being compiled */
 void dt_note_draw(const struct dt_exec_opts *o, int opno, FILE *out);
 void dt_note_reset(void);                /* D7 notes (dt_judge.c): per sequence */
 void dt_note_before(const struct dt_exec_opts *o, const struct dt_op *op, int compiling, int opno,

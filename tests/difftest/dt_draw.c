@@ -64,7 +64,7 @@ static void emit_word(const struct word *w, const double *v, int mask)
         else glTexCoord4f(f[0], f[1], f[2], f[3]);
         break;
     case 'C':
-        if (mask) glColor4f(1, 1, 1, 1);
+        if (mask) glColor4f(0, 0, 0, 1);    /* the mask's colour (dt_exec_reset) */
         else if (!strcmp(w->type, "ub"))
             glColor4ub((GLubyte)(255 * v[0]), (GLubyte)(255 * v[1]), (GLubyte)(255 * v[2]),
                        (GLubyte)(255 * v[3]));
@@ -156,7 +156,7 @@ static void fill_arrays(struct arrays *a, unsigned seed, int mask)
             a->tc1[v][c] = (GLfloat)(c == 3 ? dt_range(&r, 0.5, 2) : dt_range(&r, -1, 1));
             a->col[v][c] = (GLfloat)dt_unit(&r);     /* drawn first: the mask keeps the geometry */
             if (mask)
-                a->col[v][c] = 1.0f;
+                a->col[v][c] = c == 3 ? 1.0f : 0.0f;
         }
         memcpy(&a->inter[v][0], a->tc[v], 4 * sizeof(GLfloat));
         memcpy(&a->inter[v][4], a->col[v], 4 * sizeof(GLfloat));

@@ -5,8 +5,8 @@
  * stays invalid); queries print what the GL wrote, with sentinels showing what it did not
  * write.  Geometry ops (Prim, Sphere, Rect, Arrays) are in dt_draw.c.  With the mask option
  * (the seam mask, README "image rule") texel data become one value per cube face and colours
- * white, and texture environment modes are fixed, so that the image shows which face each
- * pixel sampled.
+ * black (alpha 1), and texture environment modes are fixed, so that the image shows which face
+ * each pixel sampled.
  */
 #define GL_GLEXT_PROTOTYPES 1
 #include "dt.h"
@@ -535,6 +535,33 @@ int dt_is_draw(const char *name)
     return (e && e->draw) || !strcmp(name, "CallList") || !strcmp(name, "CallLists");
 }
 
+/* A matrix command on the texture matrix of a unit beyond MAX_TEXTURE_COORDS.  GL 1.3 2.10.2:
+ * there is a texture matrix stack per texture unit that has coordinates ("the active texture
+ * unit selects ... MAX_TEXTURE_UNITS" of them; MAX_TEXTURE_COORDS since 2.0); Mesa 22.3 accepts
+ * glActiveTexture up to its 192 combined units and then writes such a command through a
+ * pointer past its 8 stacks (seed 22, src/backends/tests/clip/findings/
+ * texture-matrix-beyond-coord-units.seq): the raw host's frame is then random, whatever the
+ * layer does.  Not a question about the layer, so the executor does not send it ("skipped").
+ * It asks the GL only outside display lists (a query inside a COMPILE_AND_EXECUTE list moves
+ * Mesa's D5 error), so a list compiled with such a command still has it. */
+int dt_exec_compiling;
+
+static int texture_matrix_beyond_coords(const char *name)
+{
+    static const char *const cmds[] = { "LoadIdentity", "PushMatrix", "PopMatrix", "Rotatef",
+                                        "Scalef", "Translatef", "LoadMatrixf", "MultMatrixf" };
+    int is_cmd = 0;
+    for (size_t k = 0; k < sizeof cmds / sizeof cmds[0]; k++)
+        is_cmd |= !strcmp(name, cmds[k]);
+    if (!is_cmd || dt_exec_compiling)
+        return 0;
+    GLint mode = 0, unit = GL_TEXTURE0, coords = 8;
+    glGetIntegerv(GL_MATRIX_MODE, &mode);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &unit);
+    glGetIntegerv(GL_MAX_TEXTURE_COORDS, &coords);
+    return mode == GL_TEXTURE && unit - GL_TEXTURE0 >= coords;
+}
+
 int dt_exec(const struct dt_op *op, const struct dt_exec_opts *o, struct dt_buf *res)
 {
     const struct xentry *e = find(op->name);
@@ -545,6 +572,10 @@ int dt_exec(const struct dt_op *op, const struct dt_exec_opts *o, struct dt_buf 
     if (op->n < e->min_args) {
         dt_buf_printf(res, " too-few-arguments");
         return 0;
+    }
+    if (texture_matrix_beyond_coords(op->name)) {
+        dt_buf_printf(res, " skipped");
+        return 1;
     }
     struct xstate x = { o, res };
     e->fn(op, &x);
@@ -562,7 +593,10 @@ void dt_exec_reset(const struct dt_exec_opts *o)
         glMultiTexCoord4f(GL_TEXTURE0 + (GLenum)u, 0.31f, -0.47f, 0.83f, 1.0f);
     if (!o->mask)
         return;
-    /* The seam mask: unit 0 shows its face value, the others add theirs. */
+    /* The seam mask: unit 0 shows its face value, the others add theirs, to black: an
+     * untextured unit 0 passes the colour, and a white one saturated every ADD above it, so
+     * that no seam showed (known-clip seed 137, a cube on unit 1).  Alpha stays 1: coverage. */
+    glColor4f(0, 0, 0, 1);
     for (GLint u = units - 1; u >= 0; u--) {
         glActiveTexture(GL_TEXTURE0 + (GLenum)u);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, u ? GL_ADD : GL_REPLACE);

@@ -140,6 +140,7 @@ static void run_line(const struct options *o, int k, const char *line, int *comp
     if (!*compiling && dt_is_draw(op.name))
         dt_note_draw(&o->x, k, stdout);
     dt_note_before(&o->x, &op, *compiling, k, stdout);
+    dt_exec_compiling = *compiling;
     dt_exec(&op, &o->x, &res);
     printf("%d %s | ", k, line);
     GLint mode = 0;
