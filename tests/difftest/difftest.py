@@ -27,7 +27,8 @@ image are compared.  The rules (README.md says why):
   a display list, D4 an empty face's TEXTURE_INTERNAL_FORMAT (raw says GL_RGBA, the spec 1),
   D5 Mesa's spurious INVALID_OPERATION in a COMPILE_AND_EXECUTE list, D6 the value Mesa's
   GetTexLevelParameterfv writes when it fails, D7 a face level's texels Mesa lost when the
-  object's level 0 was specified (all three found by this tester, README) —
+  object's level 0 was specified, D8 the stale colour after a list with a colour array and then
+  per-vertex colours (all four found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
@@ -262,13 +263,35 @@ def restores_current(w):
     return w[0] == 'Arrays' and len(w) > 1 and w[1] != 'ArrayElement'
 
 
+def colours_after_colour_array(ops):
+    """D8 (README): a list's ops hold an array draw with a colour array, then a draw that sends
+    colours per vertex (a Prim with C, a Sphere with C)."""
+    arrays = False
+    for w in ops:
+        fmt = draw_format(w)
+        if fmt is None:
+            continue
+        if w[0] == 'Arrays' and 'C' in fmt:
+            arrays = True
+        elif arrays and 'C' in fmt:
+            return True
+    return False
+
+
 def triggers(native):
     """Op index of the first occurrence of each documented Mesa deviation in the native run."""
     t = {}
     compiling, mode, last_fmt = False, '', None
+    lists, body, name = {}, [], None
     for k, op, res in native.ops:
         w = op.split()
         ok = res.startswith('e=0')
+        if compiling and w[0] != 'EndList':
+            body.append(w)
+        if w[0] == 'EndList' and ok and compiling and name is not None:
+            lists[name] = body
+        if w[0] == 'CallList' and len(w) > 1 and colours_after_colour_array(lists.get(w[1], [])):
+            t.setdefault('D8', k)
         if w[0] in ('TexImage2D', 'CopyTexImage2D') and ok:
             border = w[6] if w[0] == 'TexImage2D' else (w[8] if len(w) > 8 else '0')
             if border == '1':
@@ -290,6 +313,7 @@ def triggers(native):
                 last_fmt = fmt
         if w[0] == 'NewList' and ok:
             compiling, mode, last_fmt = True, w[2] if len(w) > 2 else '', None
+            body, name = [], w[1] if len(w) > 1 else None
         if w[0] == 'EndList' and ok:
             compiling = False
     for k, note in native.notes:
