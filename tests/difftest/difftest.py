@@ -27,7 +27,9 @@ image are compared.  The rules (README.md says why):
   D2 a bordered TexImage/CopyTexImage that succeeded, D3 a cube proxy TexImage2D compiled into
   a display list, D4 an empty face's TEXTURE_INTERNAL_FORMAT (raw says GL_RGBA, the spec 1),
   D5 Mesa's spurious INVALID_OPERATION in a COMPILE_AND_EXECUTE list, D6 the value Mesa's
-  GetTexLevelParameterfv writes when it fails (both found by this tester, README) —
+  GetTexLevelParameterfv writes when it fails, D7 a face level's texels Mesa lost when the
+  object's level 0 was specified, D8 the stale colour after a list with a colour array and then
+  per-vertex colours (all four found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
@@ -263,13 +265,35 @@ def restores_current(w):
     return w[0] == 'Arrays' and len(w) > 1 and w[1] != 'ArrayElement'
 
 
+def colours_after_colour_array(ops):
+    """D8 (README): a list's ops hold an array draw with a colour array, then a draw that sends
+    colours per vertex (a Prim with C, a Sphere with C)."""
+    arrays = False
+    for w in ops:
+        fmt = draw_format(w)
+        if fmt is None:
+            continue
+        if w[0] == 'Arrays' and 'C' in fmt:
+            arrays = True
+        elif arrays and 'C' in fmt:
+            return True
+    return False
+
+
 def triggers(native):
     """Op index of the first occurrence of each documented Mesa deviation in the native run."""
     t = {}
     compiling, mode, last_fmt = False, '', None
+    lists, body, name = {}, [], None
     for k, op, res in native.ops:
         w = op.split()
         ok = res.startswith('e=0')
+        if compiling and w[0] != 'EndList':
+            body.append(w)
+        if w[0] == 'EndList' and ok and compiling and name is not None:
+            lists[name] = body
+        if w[0] == 'CallList' and len(w) > 1 and colours_after_colour_array(lists.get(w[1], [])):
+            t.setdefault('D8', k)
         if w[0] in ('TexImage2D', 'CopyTexImage2D') and ok:
             border = w[6] if w[0] == 'TexImage2D' else (w[8] if len(w) > 8 else '0')
             if border == '1':
@@ -279,15 +303,19 @@ def triggers(native):
         if compiling and mode == 'GL_COMPILE_AND_EXECUTE':
             # D5 (README): a draw that brings a vertex attribute (or a larger size) the previous
             # draw of the list did not have makes the list's next command report
-            # INVALID_OPERATION; an array draw's next commands are its own (dt_draw.c sets the
-            # current values it left indeterminate back), so the error lands on the draw's op
+            # INVALID_OPERATION, and the host's Begin/End errors are wrong from then on; an
+            # array draw's next commands are its own (dt_draw.c sets the current values it left
+            # indeterminate back), and so are a BadInBegin's (its forbidden call comes after its
+            # glNormal3f and glVertex3f), so the error lands on the draw's op
             fmt = draw_format(w)
             if fmt is not None:
                 if last_fmt is not None and any(n > last_fmt.get(a, 0) for a, n in fmt.items()):
-                    t.setdefault('D5', k if restores_current(w) else k + 1)
+                    own = restores_current(w) or w[0] == 'BadInBegin'
+                    t.setdefault('D5', k if own else k + 1)
                 last_fmt = fmt
         if w[0] == 'NewList' and ok:
             compiling, mode, last_fmt = True, w[2] if len(w) > 2 else '', None
+            body, name = [], w[1] if len(w) > 1 else None
         if w[0] == 'EndList' and ok:
             compiling = False
     for k, note in native.notes:
@@ -328,6 +356,20 @@ def d6(raw_item, other_item):
     return e1 == e2 and e1 != 'e=0' and v1 != '' and v2 == ''
 
 
+def d7(native, where, raw_item, other_item):
+    """D7 (README, found by this tester): a GetTexImage of a face level >= 1 that the native
+    run's notes (dt_judge.c) mark as possibly lost by Mesa 22.3 when a level-0 image that does
+    not fit it was specified on the object (OpenGL 1.3, 3.8.1: a TexImage2D defines "the image
+    indicated by level" of its target, no other); both sides return the same size, without
+    error, with other bytes."""
+    op, r1 = raw_item
+    _, r2 = other_item
+    if op.split()[0] != 'GetTexImage' or (where, 'D7') not in native.notes:
+        return False
+    b1, b2 = r1.split(' hash=')[0], r2.split(' hash=')[0]
+    return b1 == b2 and b1.startswith('e=0 bytes=')
+
+
 def classify(where, raw, other, native, masks=None, b_is_native=False):
     """'ok', 'host-deviation:Dn', 'backend', 'layer', 'three-way', 'native' or 'crash'.
     masks = (raw, other, native) mask images, for an image item.  When B is the native backend
@@ -350,6 +392,8 @@ def classify(where, raw, other, native, masks=None, b_is_native=False):
         return 'host-deviation:D4'
     if where != 'image' and d6(r_item, o_item) and (n_eq_o or b_is_native):
         return 'host-deviation:D6'
+    if where != 'image' and d7(native, where, r_item, o_item) and (n_eq_r or b_is_native):
+        return 'host-deviation:D7'       # native passes Mesa's lost texels through
     found = triggers(native)
     at = len(raw.ops) if where == 'image' else where
     if found.get('D5', at + 1) <= at:
