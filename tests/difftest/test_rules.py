@@ -96,6 +96,19 @@ def test_d7():
     check('D7 needs the same size', classified(lost, short, noted), 'backend')
 
 
+def test_d8():
+    """D8: a list that draws from a colour array and then sends colours per vertex; the rule
+    fires at the list's call, in that order only."""
+    body = ['NewList 3 GL_COMPILE | e=0', 'Arrays DrawArrays GL_TRIANGLES 3 VC 77 | e=0',
+            'Prim GL_QUADS C4f+V3f 4 | e=0', 'EndList | e=0', 'CallList 3 | e=0']
+    check('D8 fires at the CallList of such a list', dt.triggers(seq(*body)).get('D8'), 4)
+    swapped = [body[0], body[2], body[1]] + body[3:]
+    check('D8 needs the colour array first', dt.triggers(seq(*swapped)).get('D8'), None)
+    plain = [body[0], 'Arrays DrawArrays GL_TRIANGLES 3 VN 77 | e=0'] + body[2:]
+    check('D8 needs a colour array', dt.triggers(seq(*plain)).get('D8'), None)
+    check('D8 needs the list called', dt.triggers(seq(*body[:4])).get('D8'), None)
+
+
 def test_d7_notes(runner):
     """dt_judge.c: where the program notes D7 (a level-0 image that does not fit the object's
     images of levels >= 1), run on the raw host."""
@@ -255,6 +268,7 @@ def main():
     test_results_merge()
     test_d5_bad_in_begin()
     test_d7()
+    test_d8()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
         test_d7_notes(runner)
