@@ -126,6 +126,7 @@ static void make_host_objects(struct cs_context *c, struct cs_texture *t, struct
         h->glGenTextures(6, x->pub.face_host);
         x->host_target = GL_TEXTURE_2D;
         emu_with_faces(c, &x->pub, 0x3f, touch_face, NULL);
+        emu_cube_params_fresh(&x->pub);
     } else if (t->target >= 0) {
         if (t->name)
             h->glGenTextures(1, &x->pub.host_name);

@@ -25,12 +25,21 @@
 /* ---------------------------------------------------------------------------------------- */
 /* Texture objects under emulation (cs_texture.emu points at one of these). */
 
+/** The texture parameters a cube object's glPushAttrib(TEXTURE_BIT) frame holds. */
+#define CS_EMU_ATTRIB_PARAMS 16
+
 struct cs_emu_texture {
     GLuint host_name;              /* 1D/2D/3D: the host texture standing for it (0 = none yet) */
     GLuint face_host[6];           /* cube map: one host 2D texture per face, +X..-Z */
     unsigned images_serial;        /* bumped on any change of a face's images or of parameters */
     void *derived;                 /* a backend's maps built from the faces (sphere, paraboloid) */
     void (*free_derived)(struct cs_context *c, void *derived);
+    /* cube map: the parameters glPushAttrib(TEXTURE_BIT) saves, as the host holds them, kept
+     * up to date by the layer's own parameter changes (emu_api_param.c) so that a push asks
+     * the host nothing */
+    GLfloat attrib[CS_EMU_ATTRIB_PARAMS][4];
+    unsigned attrib_ok;            /* bit k: attrib[k] known (the host has that parameter) */
+    bool attrib_known;
 };
 
 /** The emulation data of a texture, created on demand (NULL only when out of memory). */

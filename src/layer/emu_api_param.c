@@ -10,6 +10,7 @@
 #include "emu_internal.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 static struct cs_emu_context *emu(struct cs_context *c) { return cs_emu(c); }
 
@@ -35,7 +36,10 @@ struct param_call {
     GLfloat f;
     const void *v;
     bool ok;
+    struct cs_emu_texture *x;         /* the cube: its attribute-stack copy follows the change */
 };
+
+static void note_param(struct cs_context *c, struct cs_emu_texture *x, GLenum pname);
 
 static bool face_param(struct cs_context *c, int face, void *arg)
 {
@@ -52,6 +56,8 @@ static bool face_param(struct cs_context *c, int face, void *arg)
     case P_IUIV: h->glTexParameterIuiv(t2, a->pname, a->v); break;
     }
     a->ok = cs_host_error_after(c) == 0;
+    if (a->ok && face == 0)
+        note_param(c, a->x, a->pname);
     if (a->ok && face == 0) {
         /* What completeness depends on, as the host understood the value. */
         GLint v = 0;
@@ -72,6 +78,7 @@ static void cube_param(struct cs_context *c, struct param_call *a)
     if (!t) {
         emu_oom(c, "glTexParameter");
     } else {
+        a->x = x;
         emu_with_faces(c, x, 0x3f, face_param, a);
         if (a->ok) {
             cs_texture_set_param(t, a->pname, a->i);
@@ -174,12 +181,21 @@ static const GLenum attrib_pnames[] = {
     GL_TEXTURE_MAX_LOD, GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL, GL_TEXTURE_LOD_BIAS,
     GL_GENERATE_MIPMAP, GL_TEXTURE_COMPARE_MODE, GL_TEXTURE_COMPARE_FUNC, GL_DEPTH_TEXTURE_MODE,
 };
-#define NPARAMS (sizeof attrib_pnames / sizeof attrib_pnames[0])
+#define NPARAMS CS_EMU_ATTRIB_PARAMS
+_Static_assert(sizeof attrib_pnames / sizeof attrib_pnames[0] == NPARAMS, "attrib_pnames");
+
+/* Their initial values (GL 1.3, table 6.16; 1.4: GENERATE_MIPMAP, the depth texture ones). */
+static const GLfloat attrib_initial[NPARAMS][4] = {
+    { GL_NEAREST_MIPMAP_LINEAR }, { GL_LINEAR }, { GL_REPEAT }, { GL_REPEAT }, { GL_REPEAT },
+    { 0, 0, 0, 0 }, { 1 }, { -1000 }, { 1000 }, { 0 }, { 1000 }, { 0 }, { GL_FALSE },
+    { GL_NONE }, { GL_LEQUAL }, { GL_LUMINANCE },
+};
 
 struct saved_cube {
     struct cs_texture *t;             /* kept alive by the shadow frame's binding */
     GLfloat v[NPARAMS][4];
     unsigned ok;                      /* bit k: attrib_pnames[k] read */
+    bool fresh;                       /* no face textures at the push: the initial state */
 };
 struct emu_param_frame {
     size_t n;
@@ -194,23 +210,51 @@ static bool float_param(GLenum pname)
            pname == GL_TEXTURE_LOD_BIAS;
 }
 
-static bool face_save(struct cs_context *c, int face, void *arg)
+/* Parameter k of the host 2D texture bound now, as the host holds it (false: it has none). */
+static bool read_param(struct cs_context *c, size_t k, GLfloat v[4])
 {
-    struct saved_cube *s = arg;
+    if (float_param(attrib_pnames[k])) {
+        c->host->glGetTexParameterfv(GL_TEXTURE_2D, attrib_pnames[k], v);
+    } else {
+        GLint i = 0;
+        c->host->glGetTexParameteriv(GL_TEXTURE_2D, attrib_pnames[k], &i);
+        v[0] = (GLfloat)i;
+    }
+    return c->host->glGetError() == GL_NO_ERROR;
+}
+
+/* The cube's copy, read whole from face 0 (a copy the layer does not have). */
+static bool face_read_all(struct cs_context *c, int face, void *arg)
+{
+    struct cs_emu_texture *x = arg;
     (void)face;
     cs_stash_host_error(c);
-    for (size_t k = 0; k < NPARAMS; k++) {
-        if (float_param(attrib_pnames[k])) {
-            c->host->glGetTexParameterfv(GL_TEXTURE_2D, attrib_pnames[k], s->v[k]);
-        } else {
-            GLint i = 0;
-            c->host->glGetTexParameteriv(GL_TEXTURE_2D, attrib_pnames[k], &i);
-            s->v[k][0] = (GLfloat)i;
-        }
-        if (c->host->glGetError() == GL_NO_ERROR)
-            s->ok |= 1u << k;
-    }
+    x->attrib_ok = 0;
+    for (size_t k = 0; k < NPARAMS; k++)
+        if (read_param(c, k, x->attrib[k]))
+            x->attrib_ok |= 1u << k;
+    x->attrib_known = true;
     return false;
+}
+
+/* A parameter was just set on the faces, face 0 bound: the copy takes the host's value. */
+static void note_param(struct cs_context *c, struct cs_emu_texture *x, GLenum pname)
+{
+    for (size_t k = 0; x && x->attrib_known && k < NPARAMS; k++) {
+        if (attrib_pnames[k] != pname)
+            continue;
+        cs_stash_host_error(c);
+        if (read_param(c, k, x->attrib[k]))
+            x->attrib_ok |= 1u << k;
+        return;
+    }
+}
+
+void emu_cube_params_fresh(struct cs_emu_texture *x)
+{
+    memcpy(x->attrib, attrib_initial, sizeof x->attrib);
+    x->attrib_ok = (1u << NPARAMS) - 1;
+    x->attrib_known = true;
 }
 
 static bool face_restore(struct cs_context *c, int face, void *arg)
@@ -247,18 +291,30 @@ void emu_cube_params_push(struct cs_context *c, GLbitfield mask)
         emu_oom(c, "glPushAttrib");
         return;
     }
+    /* Mesa's own glPushAttrib changes no state: consecutive glBegin/glEnd blocks around it are
+     * still drawn as one, and a layer binding the faces to read them would end that (its quads
+     * are split by another rule then: seed 1971).  The parameters come from the layer's copy. */
     pthread_mutex_lock(&c->share->lock);
     for (unsigned u = 0; u < nunits; u++) {
         struct cs_texture *t = c->st.unit[u].bound[CS_TARGET_CUBE];
         bool seen = !t;
         for (size_t i = 0; i < f->n && !seen; i++)
             seen = f->cube[i].t == t;
-        struct cs_emu_texture *x = seen ? NULL : cs_emu_texture(c, t);
-        if (!x)
+        if (seen)
             continue;
+        struct emu_tex *et = emu_tex_of(t);
         struct saved_cube *s = &f->cube[f->n++];
         s->t = t;
-        emu_with_faces(c, x, 1u, face_save, s);
+        s->fresh = !et || !et->host_target;
+        if (s->fresh) {                   /* no face textures yet: the initial state */
+            memcpy(s->v, attrib_initial, sizeof s->v);
+            s->ok = (1u << NPARAMS) - 1;
+            continue;
+        }
+        if (!et->pub.attrib_known)
+            emu_with_faces(c, &et->pub, 1u, face_read_all, &et->pub);
+        memcpy(s->v, et->pub.attrib, sizeof s->v);
+        s->ok = et->pub.attrib_ok;
     }
     pthread_mutex_unlock(&c->share->lock);
     e->param_frame[d] = f;
@@ -274,10 +330,16 @@ void emu_cube_params_pop(struct cs_context *c)
     pthread_mutex_lock(&c->share->lock);
     for (size_t i = 0; i < f->n; i++) {
         struct saved_cube *s = &f->cube[i];
+        const struct emu_tex *et = emu_tex_of(s->t);
+        if (s->fresh && (!et || !et->host_target))
+            continue;                     /* still without face textures: still initial */
         struct cs_emu_texture *x = cs_emu_texture(c, s->t);
         if (!x)
             continue;
         emu_with_faces(c, x, 0x3f, face_restore, s);
+        memcpy(x->attrib, s->v, sizeof x->attrib);
+        x->attrib_ok = s->ok;
+        x->attrib_known = true;
         for (size_t k = 0; k < NPARAMS; k++)
             if (s->ok & (1u << k))
                 cs_texture_set_param(s->t, attrib_pnames[k], (GLint)s->v[k][0]);

@@ -178,6 +178,8 @@ void emu_cube_params_retarget(struct cs_context *c, const struct cs_texture *fro
                               struct cs_texture *to);
 /** Context teardown: free the frames left. */
 void emu_cube_params_free(struct cs_context *c);
+/** A cube's face textures were just made: what glPushAttrib would save is the initial state. */
+void emu_cube_params_fresh(struct cs_emu_texture *x);
 
 /** A cube map's images or parameters changed: bump the serials, tell the backend. */
 void emu_cube_changed(struct cs_context *c, struct cs_texture *t);
