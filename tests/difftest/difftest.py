@@ -29,7 +29,8 @@ image are compared.  The rules (README.md says why):
   D5 Mesa's spurious INVALID_OPERATION in a COMPILE_AND_EXECUTE list, D6 the value Mesa's
   GetTexLevelParameterfv writes when it fails, D7 a face level's texels Mesa lost when the
   object's level 0 was specified, D8 the stale colour after a list with a colour array and then
-  per-vertex colours (all four found by this tester, README) —
+  per-vertex colours, D9 the stale current values after glCallLists of a list ending in a
+  draw and a command, right after an array draw (all five found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
@@ -280,14 +281,51 @@ def colours_after_colour_array(ops):
     return False
 
 
+def list_leaves_attrs(body):
+    """D9: the attributes (draw_format keys but V) whose last draw in a list is followed, later
+    in the list, by a compiled command that is not a draw."""
+    last, cmd_at = {}, -1
+    for i, w in enumerate(body):
+        fmt = draw_format(w)
+        if fmt is not None:
+            last.update({a: i for a in fmt if a != 'V'})
+        elif w[0] in ('CallList', 'CallLists'):
+            return set()                  # what a nested list leaves: not followed here
+        elif not w[0].startswith(('Get', 'Is')):
+            cmd_at = i                    # queries are not compiled (GL 1.3 5.4)
+    return {a for a, i in last.items() if i < cmd_at}
+
+
+def calllists_names(w, base):
+    """The list names a CallLists op calls, as strings (dt_exec.c: up to 16, ListBase added)."""
+    if len(w) < 3:
+        return []
+    byte = w[1] != 'GL_UNSIGNED_INT'
+    try:
+        return [str(base + (int(x) & 0xff if byte else int(x))) for x in w[3:3 + min(int(w[2]), 16)]]
+    except ValueError:
+        return []
+
+
 def triggers(native):
     """Op index of the first occurrence of each documented Mesa deviation in the native run."""
     t = {}
     compiling, mode, last_fmt = False, '', None
     lists, body, name = {}, [], None
+    base, stale = 0, set()        # D9: the arrays of the last array draw executed
     for k, op, res in native.ops:
         w = op.split()
         ok = res.startswith('e=0')
+        if not (compiling and mode == 'GL_COMPILE'):
+            if w[0] == 'ListBase' and len(w) > 1 and not compiling:
+                base = int(w[1]) if w[1].isdigit() else base
+            if w[0] == 'CallLists' and not compiling and any(
+                    stale & list_leaves_attrs(lists.get(n, [])) for n in calllists_names(w, base)):
+                t.setdefault('D9', k)
+            fmt = draw_format(w)
+            if fmt is not None or w[0] in ('CallList', 'CallLists'):
+                stale = {a for a in fmt if a != 'V'} if fmt and restores_current(w) and \
+                    not compiling else set()
         if compiling and w[0] != 'EndList':
             body.append(w)
         if w[0] == 'EndList' and ok and compiling and name is not None:

@@ -109,6 +109,26 @@ def test_d8():
     check('D8 needs the list called', dt.triggers(seq(*body[:4])).get('D8'), None)
 
 
+def test_d9():
+    """D9: glCallLists, right after an array draw, of a list whose last draw sending one of the
+    array's attributes is followed by a compiled command; not glCallList, not after another
+    draw, not when the list ends with that draw."""
+    body = ['NewList 4 GL_COMPILE | e=0', 'Sphere 0 0 0 0.5 6 5 NT | e=0',
+            'Enable GL_TEXTURE_2D | e=0', 'EndList | e=0',
+            'Arrays DrawArrays GL_TRIANGLE_STRIP 6 VNT 7 | e=0', 'CallLists GL_UNSIGNED_INT 1 4 | e=0']
+    check('D9 fires at the CallLists', dt.triggers(seq(*body)).get('D9'), 5)
+    single = body[:5] + ['CallList 4 | e=0']
+    check('D9 needs CallLists', dt.triggers(seq(*single)).get('D9'), None)
+    between = body[:5] + ['Rect 0 0 1 1 | e=0', body[5]]
+    check('D9 needs the array draw last', dt.triggers(seq(*between)).get('D9'), None)
+    ends = [body[0], body[2], body[1]] + body[3:]
+    check('D9 needs a command after the draw', dt.triggers(seq(*ends)).get('D9'), None)
+    other = body[:4] + ['Arrays DrawArrays GL_TRIANGLE_STRIP 6 VC 7 | e=0', body[5]]
+    check('D9 needs an attribute the list sends', dt.triggers(seq(*other)).get('D9'), None)
+    based = body[:5] + ['ListBase 2 | e=0', 'CallLists GL_UNSIGNED_BYTE 1 2 | e=0']
+    check('D9 adds ListBase', dt.triggers(seq(*based)).get('D9'), 6)
+
+
 def test_d7_notes(runner):
     """dt_judge.c: where the program notes D7 (a level-0 image that does not fit the object's
     images of levels >= 1), run on the raw host."""
@@ -269,6 +289,7 @@ def main():
     test_d5_bad_in_begin()
     test_d7()
     test_d8()
+    test_d9()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
         test_d7_notes(runner)
