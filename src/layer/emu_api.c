@@ -657,6 +657,75 @@ static void rebind_deleted_cubes(struct cs_context *c)
     pthread_mutex_unlock(&c->share->lock);
 }
 
+/* The same for a 1D, 2D or 3D texture, whose binding is the host's too.  The host's pop has
+ * bound the deleted object's host name again (the layer keeps that object while a frame holds
+ * it) and set the saved parameters on it.  The program's name becomes a new, empty object of
+ * the target with those parameters when it is unused now (or named, still without a target),
+ * the live object when it is a texture of this target again (Mesa binds the name), and when it
+ * is another target's the binding of the moment stays.  Without this, IsTexture said 0 where
+ * the host says 1, and a later cube bind of the name succeeded. */
+static struct cs_texture *rebound_other(struct cs_context *c, struct cs_texture *saved,
+                                        enum cs_target tg, struct cs_texture *now, GLuint popped)
+{
+    int face;
+    bool foreign = emu_program_name_of_host(c, popped, &face) != 0;
+    pthread_mutex_lock(&c->share->lock);
+    const struct emu_tex *old = emu_tex_of(saved);
+    bool kept = old && old->pub.host_name == popped;     /* the deleted object's, reaped later */
+    struct cs_texture *t = cs_texture_get(&c->share->textures, saved->name);
+    struct emu_tex *x = emu_tex_of(t);
+    emu_share_name_used(emu(c), saved->name);
+    bool fresh = t && t->target < 0 && !(x && x->host_target);
+    if (!t || (t->target >= 0 && t->target != (int)tg) || (t->target < 0 && !fresh))
+        t = now;
+    else
+        cs_texture_set_target(t, tg);
+    GLenum target = cs_target_enum(tg);
+    GLuint host = emu_host_name(c, t ? t : c->st.defaults[tg]);   /* made now when fresh */
+    pthread_mutex_unlock(&c->share->lock);
+    if (t != now && popped && host)       /* Mesa sets them on what it bound by the name */
+        emu_copy_tex_params(c, target, popped, host);
+    c->host->glBindTexture(target, host);
+    if (popped && popped != host && !foreign && !kept)
+        c->host->glDeleteTextures(1, &popped);   /* Mesa's, for a name nobody stands for */
+    return t;
+}
+
+static void rebind_deleted_others(struct cs_context *c)
+{
+    static const GLenum binding[] = { [CS_TARGET_1D] = GL_TEXTURE_BINDING_1D,
+                                      [CS_TARGET_2D] = GL_TEXTURE_BINDING_2D,
+                                      [CS_TARGET_3D] = GL_TEXTURE_BINDING_3D };
+    int d = c->st.attrib_depth;
+    if (d <= 0 || !c->st.attrib || !(c->st.attrib[d - 1].mask & GL_TEXTURE_BIT))
+        return;
+    struct cs_attrib_frame *f = &c->st.attrib[d - 1];
+    unsigned nunits = c->st.nunits < CS_MAX_UNITS ? c->st.nunits : CS_MAX_UNITS;
+    GLint active = GL_TEXTURE0;           /* the host's, as its pop restored it */
+    if (c->info.multitexture)
+        c->host->glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+    unsigned at = (unsigned)(active - GL_TEXTURE0), host_at = at;
+    for (unsigned u = 0; u < nunits; u++) {
+        for (int tg = 0; tg < CS_TARGET_COUNT; tg++) {
+            struct cs_texture *saved = f->unit[u].bound[tg];
+            if (tg == CS_TARGET_CUBE || !saved || !saved->name || saved->named ||
+                (tg == CS_TARGET_3D && c->info.major * 10 + c->info.minor < 12))
+                continue;
+            if (c->info.multitexture && u != at)
+                c->host->glActiveTexture(GL_TEXTURE0 + (at = u));
+            GLint popped = 0;
+            c->host->glGetIntegerv(binding[tg], &popped);
+            struct cs_texture *t = rebound_other(c, saved, (enum cs_target)tg,
+                                                 c->st.unit[u].bound[tg], (GLuint)popped);
+            pthread_mutex_lock(&c->share->lock);
+            cs_state_bind_unit_to(&f->unit[u], (enum cs_target)tg, t);
+            pthread_mutex_unlock(&c->share->lock);
+        }
+    }
+    if (at != host_at)
+        c->host->glActiveTexture(GL_TEXTURE0 + host_at);
+}
+
 static void GLAPIENTRY emu_glPopAttrib(void)
 {
     struct cs_context *c = cs_ctx();
@@ -675,8 +744,15 @@ static void GLAPIENTRY emu_glPopAttrib(void)
         if (mask & GL_CURRENT_BIT)
             reissue_current(c);
         rebind_deleted_cubes(c);
-        /* The saved objects' parameters first: the shadow frame still holds them. */
+        rebind_deleted_others(c);
+        /* The saved objects' parameters first: the shadow frame still holds them.  Setting
+         * them binds the faces on the host's GL_TEXTURE_2D and then the shadow's binding of
+         * before the pop: the host's popped one goes back afterwards (without this a 2D
+         * texture bound since the push stayed bound on the host). */
+        GLint popped_2d = 0;
+        c->host->glGetIntegerv(GL_TEXTURE_BINDING_2D, &popped_2d);
         emu_cube_params_pop(c);
+        c->host->glBindTexture(GL_TEXTURE_2D, (GLuint)popped_2d);
         if (cs_state_pop_attrib(&c->st))
             c->st.serial++;
     }

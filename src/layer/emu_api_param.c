@@ -210,17 +210,45 @@ static bool float_param(GLenum pname)
            pname == GL_TEXTURE_LOD_BIAS;
 }
 
-/* Parameter k of the host 2D texture bound now, as the host holds it (false: it has none). */
-static bool read_param(struct cs_context *c, size_t k, GLfloat v[4])
+/* Parameter k of the host texture bound now on `target`, as the host holds it (false: it has
+ * none). */
+static bool read_target_param(struct cs_context *c, GLenum target, size_t k, GLfloat v[4])
 {
     if (float_param(attrib_pnames[k])) {
-        c->host->glGetTexParameterfv(GL_TEXTURE_2D, attrib_pnames[k], v);
+        c->host->glGetTexParameterfv(target, attrib_pnames[k], v);
     } else {
         GLint i = 0;
-        c->host->glGetTexParameteriv(GL_TEXTURE_2D, attrib_pnames[k], &i);
+        c->host->glGetTexParameteriv(target, attrib_pnames[k], &i);
         v[0] = (GLfloat)i;
     }
     return c->host->glGetError() == GL_NO_ERROR;
+}
+
+static bool read_param(struct cs_context *c, size_t k, GLfloat v[4])
+{
+    return read_target_param(c, GL_TEXTURE_2D, k, v);
+}
+
+void emu_copy_tex_params(struct cs_context *c, GLenum target, GLuint from, GLuint to)
+{
+    GLfloat v[NPARAMS][4];
+    unsigned ok = 0;
+    cs_stash_host_error(c);
+    c->host->glBindTexture(target, from);
+    for (size_t k = 0; k < NPARAMS; k++)
+        if (read_target_param(c, target, k, v[k]))
+            ok |= 1u << k;
+    c->host->glBindTexture(target, to);
+    for (size_t k = 0; k < NPARAMS; k++) {
+        if (!(ok & (1u << k)))
+            continue;
+        if (float_param(attrib_pnames[k]))
+            c->host->glTexParameterfv(target, attrib_pnames[k], v[k]);
+        else
+            c->host->glTexParameteri(target, attrib_pnames[k], (GLint)v[k][0]);
+    }
+    while (c->host->glGetError() != GL_NO_ERROR)
+        ;
 }
 
 /* The cube's copy, read whole from face 0 (a copy the layer does not have). */

@@ -178,6 +178,9 @@ void emu_cube_params_retarget(struct cs_context *c, const struct cs_texture *fro
                               struct cs_texture *to);
 /** Context teardown: free the frames left. */
 void emu_cube_params_free(struct cs_context *c);
+/** The parameters glPushAttrib(TEXTURE_BIT) saves, copied from host texture `from` to `to` of
+ * `target` on the active unit; `to` is left bound. */
+void emu_copy_tex_params(struct cs_context *c, GLenum target, GLuint from, GLuint to);
 /** A cube's face textures were just made: what glPushAttrib would save is the initial state. */
 void emu_cube_params_fresh(struct cs_emu_texture *x);
 
