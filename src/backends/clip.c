@@ -268,7 +268,8 @@ static bool path_rule(const struct clip_ctx *x, const struct clip_path_rule *r,
      * module's path; so does a draw with a vertex outside the view volume; on softpipe also
      * polygon offset and two-sided lighting (quad strips).  (Not modelled: llvmpipe merging
      * consecutive glBegin/glEnd blocks into one draw, whose clipping test then covers them
-     * all — two GL_QUADS blocks, one needing clipping, are both split 1-3: seed 5350 — and
+     * all — two GL_QUADS blocks, one needing clipping, are both split 1-3: seeds 5350, 1971
+     * and 7632, the last a glArrayElement block and a glRect (tests/difftest/README.md) — and
      * flat lit drawing with neither depth test nor a texture environment reading the colour,
      * which stays on llvmpipe's path.) */
     if (x->b.flat && hs->lighting && r->flat_lit != r->arrays)
