@@ -419,6 +419,9 @@ void cs_state_bind(struct cs_state *st, enum cs_target target, struct cs_texture
 
 void cs_state_unbind_deleted(struct cs_state *st, struct cs_texture *t)
 {
+    for (unsigned n = 0; t->name && t->target >= 0 && n < CS_MAX_HI_UNITS; n++)
+        if (st->hi_bound[n][t->target] == t->name)
+            st->hi_bound[n][t->target] = 0;
     for (unsigned n = 0; n < CS_MAX_UNITS; n++) {
         struct cs_unit *u = &st->unit[n];
         for (int k = 0; k < CS_TARGET_COUNT; k++) {

@@ -16,6 +16,9 @@
 #include <stddef.h>
 
 #define CS_MAX_UNITS 32
+/** Units from CS_MAX_UNITS on whose bindings the shadow follows by name (GL 2.0: texture
+ * units up to MAX_COMBINED_TEXTURE_IMAGE_UNITS; Mesa 22.3 has 192). */
+#define CS_MAX_HI_UNITS 224
 #define CS_MAX_LEVELS 16
 #define CS_MAX_ATTRIB_DEPTH 64
 
@@ -114,6 +117,7 @@ struct cs_state {
     unsigned active_unit;
     struct cs_unit unit[CS_MAX_UNITS];
     struct cs_texture *defaults[CS_TARGET_COUNT];     /* texture object 0, per context */
+    GLuint hi_bound[CS_MAX_HI_UNITS][CS_TARGET_COUNT];  /* units CS_MAX_UNITS..: names (0: default) */
     struct cs_attrib_frame *attrib;   /* CS_MAX_ATTRIB_DEPTH frames, allocated on first push */
     int attrib_depth;
     struct cs_list *compiling;        /* the list being recorded, or NULL */

@@ -32,15 +32,33 @@ static struct cs_unit *active_unit(struct cs_context *c)
     return c->st.active_unit < CS_MAX_UNITS ? &c->st.unit[c->st.active_unit] : NULL;
 }
 
+/* The object bound to target t on the active unit (share lock held): the shadow's units, and
+ * beyond them the object by the name bound there.  Texture object 0 is one object on every
+ * unit: a TexImage2D through unit 40 on it specifies the cube unit 0 samples, which the shadow
+ * missed, so native judged that cube incomplete (seeds 4994 9172). */
+static struct cs_texture *bound_active(struct cs_context *c, int t)
+{
+    unsigned u = c->st.active_unit;
+    if (u < CS_MAX_UNITS)
+        return c->st.unit[u].bound[t];
+    if (u - CS_MAX_UNITS >= CS_MAX_HI_UNITS)
+        return NULL;
+    GLuint name = c->st.hi_bound[u - CS_MAX_UNITS][t];
+    return name ? cs_texture_lookup(&c->share->textures, name) : c->st.defaults[t];
+}
+
 static void exec_tex_image(struct cs_context *c, const struct cs_op *op)
 {
     int face;
     int t = cs_target_of(op->a, &face);
-    struct cs_unit *u = active_unit(c);
-    if (t < 0 || !u)
+    if (t < 0)
         return;
-    struct cs_texture *tex = u->bound[t];
     pthread_mutex_lock(&c->share->lock);
+    struct cs_texture *tex = bound_active(c, t);
+    if (!tex) {
+        pthread_mutex_unlock(&c->share->lock);
+        return;
+    }
     if (op->kind == CS_OP_TEX_STORAGE) {
         cs_texture_set_storage(tex, op->i[0], op->i[1], op->i[2], op->i[3], (GLenum)op->i[5]);
     } else if (op->kind == CS_OP_GENERATE_MIPMAP) {
@@ -59,7 +77,8 @@ static void exec_bind(struct cs_context *c, const struct cs_op *op)
 {
     int face;
     int t = cs_target_of(op->a, &face);
-    if (t < 0 || face >= 0 || !active_unit(c))
+    unsigned hi = c->st.active_unit - CS_MAX_UNITS;
+    if (t < 0 || face >= 0 || (!active_unit(c) && hi >= CS_MAX_HI_UNITS))
         return;
     struct cs_texture *tex = NULL;
     pthread_mutex_lock(&c->share->lock);
@@ -68,8 +87,10 @@ static void exec_bind(struct cs_context *c, const struct cs_op *op)
         if (tex)
             cs_texture_set_target(tex, (enum cs_target)t);
     }
-    if (!tex || tex->target == t)
+    if ((!tex || tex->target == t) && active_unit(c))
         cs_state_bind(&c->st, (enum cs_target)t, tex);
+    else if (!tex || tex->target == t)
+        c->st.hi_bound[hi][t] = tex ? op->b : 0;
     pthread_mutex_unlock(&c->share->lock);
 }
 
@@ -77,11 +98,11 @@ static void exec_tex_param(struct cs_context *c, const struct cs_op *op)
 {
     int face;
     int t = cs_target_of(op->a, &face);
-    struct cs_unit *u = active_unit(c);
-    if (t < 0 || face >= 0 || !u)
+    if (t < 0 || face >= 0)
         return;
     pthread_mutex_lock(&c->share->lock);
-    if (cs_texture_set_param(u->bound[t], op->b, op->i[0]))
+    struct cs_texture *tex = bound_active(c, t);
+    if (tex && cs_texture_set_param(tex, op->b, op->i[0]))
         c->share->generation++;
     pthread_mutex_unlock(&c->share->lock);
 }
