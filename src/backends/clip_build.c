@@ -198,12 +198,29 @@ static bool all_zero(const struct clip_build *b, const struct clip_draw *d, cons
     return true;
 }
 
+/* What of a vertex a run sends (clip_emit reads no other field of a run's vertices): the
+ * leading floats up to the edge flag (position, normal, colours, fog, edge: one cache line of
+ * the record), and the coordinates of the units whose coordinates are sent (the cube units'
+ * are the face coordinates, written by the caller or copied with `cube`).  Copying only these
+ * spares the 192-byte record's other 128 bytes, every unit's coordinates. */
+static void copy_sent(const struct clip_build *b, const struct clip_draw *d,
+                      struct cs_emu_vertex *o, const struct cs_emu_vertex *v, bool cube)
+{
+    memcpy(o, v, offsetof(struct cs_emu_vertex, tex));
+    for (unsigned u = 0; d->units_used >> u; u++)
+        if (d->units_used & (1u << u))
+            memcpy(o->tex[u], v->tex[u], sizeof o->tex[u]);
+    if (cube)
+        for (unsigned k = 0; k < b->nunits; k++)
+            memcpy(o->tex[b->unit[k]], v->tex[b->unit[k]], sizeof o->tex[0]);
+}
+
 /* Original vertex i into *o, with run r's face coordinates. */
 static void put_orig(const struct clip_build *b, const struct clip_draw *d,
                      const struct clip_run *r, struct cs_emu_vertex *o, size_t i,
                      const bool *centre, int edge)
 {
-    *o = d->v[i];
+    copy_sent(b, d, o, &d->v[i], false);
     const float *x = vdir(b, d, i);
     for (unsigned k = 0; k < b->nunits; k++, x += 3) {
         double dd[3] = { x[0], x[1], x[2] };
@@ -265,7 +282,7 @@ static void gen_vertex(const struct clip_build *b, const struct clip_draw *d,
         const struct clip_lit *lit = side ? d->lit_back : d->lit_front;
         struct cs_emu_vertex *t = side ? back : o;
         if (side)
-            *t = *o;
+            copy_sent(b, d, t, o, true);
         if (b->flat) {
             const struct cs_emu_vertex *pv = &d->v[prov];
             if (lit)
@@ -286,16 +303,16 @@ static void gen_vertex(const struct clip_build *b, const struct clip_draw *d,
 }
 
 /* Push a copy of a generated vertex (and its back colours) into run r, with edge flag edge. */
-static bool push_copy(struct clip_run *r, const struct cs_emu_vertex *v,
-                      const struct cs_emu_vertex *back, float edge)
+static bool push_copy(const struct clip_build *b, const struct clip_draw *d, struct clip_run *r,
+                      const struct cs_emu_vertex *v, const struct cs_emu_vertex *back, float edge)
 {
     struct cs_emu_vertex *o = run_push(r, back != NULL);
     if (!o)
         return false;
-    *o = *v;
+    copy_sent(b, d, o, v, true);
     o->edge = edge;
     if (back) {
-        r->back[r->n - 1] = *back;
+        copy_sent(b, d, &r->back[r->n - 1], back, true);
         r->back[r->n - 1].edge = edge;
     }
     return true;
@@ -308,7 +325,7 @@ static bool push_gen(struct clip_build *b, const struct clip_draw *d, struct cli
     struct cs_emu_vertex v, bk;
     bool back = d->lit_back != NULL;
     gen_vertex(b, d, r, tri, rc, centre, prov, &v, back ? &bk : NULL);
-    return push_copy(r, &v, back ? &bk : NULL, edge);
+    return push_copy(b, d, r, &v, back ? &bk : NULL, edge);
 }
 
 /* ------------------------------------------------------------------------------------------ */
@@ -708,7 +725,7 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
                 if (b->point_mode && rc->kind != CLIP_V_ORIG)
                     e = -1;
                 float flag = e >= 0 ? boundary[e] : 0;
-                if (!push_copy(r, &gv[at], back ? &gb[at] : NULL, flag))
+                if (!push_copy(b, d, r, &gv[at], back ? &gb[at] : NULL, flag))
                     return false;
             }
         }

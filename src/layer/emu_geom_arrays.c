@@ -314,6 +314,68 @@ static void array_vertex(const struct cs_geom_arrays *s, GLint i, struct cs_emu_
             element(&s->a[A_TEX0 + u], i, v->tex[u]);
 }
 
+/* Vertices first .. first + n - 1 of the enabled arrays over the current values `cur`, into
+ * out: array_vertex's values.  When every enabled array is plain floats (the common case), the
+ * record is the current values with each array's missing components at their defaults (x, y, z,
+ * w) = (0, 0, 0, 1), and each vertex copies that template and then only the floats its arrays
+ * give (no per-vertex decoding, no copy of the current values overwritten). */
+static void decode_range(const struct cs_geom_arrays *s, const struct cs_emu_vertex *cur,
+                         GLint first, size_t n, struct cs_emu_vertex *out)
+{
+    static const struct { int array; size_t off; int floats; } field[] = {
+        { A_POS, offsetof(struct cs_emu_vertex, pos), 4 },
+        { A_NORMAL, offsetof(struct cs_emu_vertex, normal), 3 },
+        { A_COLOR, offsetof(struct cs_emu_vertex, color), 4 },
+        { A_SECONDARY, offsetof(struct cs_emu_vertex, secondary), 3 },
+        { A_FOG, offsetof(struct cs_emu_vertex, fog), 1 },
+    };
+    struct { const GLubyte *src; size_t stride; float *to; int floats; } op[A_COUNT];
+    int nop = 0;
+    struct cs_emu_vertex tmpl = *cur;
+    bool plain = !s->a[A_EDGE].on;
+    for (int k = 0; plain && k < A_COUNT; k++) {
+        const struct cs_geom_array *x = &s->a[k];
+        if (k == A_EDGE || !x->on)
+            continue;
+        if (x->type != GL_FLOAT || x->bgra || x->size < 1 || x->size > 4) {
+            plain = false;
+            break;
+        }
+        size_t off = k >= A_TEX0 ? offsetof(struct cs_emu_vertex, tex) + 4 * sizeof(float) * (size_t)(k - A_TEX0)
+                                 : field[k].off;
+        int floats = k >= A_TEX0 ? 4 : field[k].floats;
+        float *to = (float *)((char *)&tmpl + off);
+        for (int i = 0; i < floats; i++)
+            to[i] = i == 3 ? 1.0F : 0.0F;       /* element()'s defaults */
+        op[nop].src = x->data + (ptrdiff_t)(first - x->lo) * x->stride;
+        op[nop].stride = (size_t)x->stride;
+        op[nop].to = (float *)((char *)out + off);
+        op[nop].floats = x->size < floats ? x->size : floats;
+        nop++;
+    }
+    if (!plain) {
+        for (size_t j = 0; j < n; j++) {
+            out[j] = *cur;
+            array_vertex(s, first + (GLint)j, &out[j]);
+        }
+        return;
+    }
+    /* Vertex by vertex (the records are written once, in order). */
+    for (size_t j = 0; j < n; j++) {
+        out[j] = tmpl;
+        for (int k = 0; k < nop; k++) {
+            const GLubyte *src = op[k].src + j * op[k].stride;
+            float *to = op[k].to + j * (sizeof *out / sizeof(float));
+            switch (op[k].floats) {
+            case 4: memcpy(to, src, 4 * sizeof(float)); break;
+            case 3: memcpy(to, src, 3 * sizeof(float)); break;
+            case 2: memcpy(to, src, 2 * sizeof(float)); break;
+            default: memcpy(to, src, sizeof(float)); break;
+            }
+        }
+    }
+}
+
 /* ---------------------------------------------------------------------------------------- */
 /* Indices */
 
@@ -619,10 +681,8 @@ static void capture_indexed(struct cs_context *c, struct cs_geom *g, struct cs_g
                     g->cur_valid = true;
                 }
                 range = cs_geom_tmp(g, span);
-                for (size_t j = 0; range && j < span; j++) {
-                    range[j] = g->cur;
-                    array_vertex(s, (GLint)lo + (GLint)j, &range[j]);
-                }
+                if (range)
+                    decode_range(s, &g->cur, (GLint)lo, span, range);
             }
             capture_run(c, g, s, d->mode, idx + k0, (size_t)k - k0, d->basevertex, range, (GLint)lo);
         }
@@ -644,10 +704,8 @@ static void capture_sub(struct cs_context *c, struct cs_geom *g, const struct su
     g->next_source = CS_SOURCE_ARRAYS;
     cs_geom_begin(c, g, d->mode, CS_PLAN_EMULATE, true);
     struct cs_emu_vertex *v = cs_geom_reserve(g, (size_t)d->count);
-    for (GLsizei k = 0; v && k < d->count; k++) {
-        v[k] = g->cur;
-        array_vertex(s, d->first + k, &v[k]);
-    }
+    if (v)
+        decode_range(s, &g->cur, d->first, (size_t)d->count, v);
     g->attrs = s->attrs;
     cs_geom_end(c, g);
     g->cur_valid = true;
