@@ -55,6 +55,7 @@ struct clip_ctx {
     struct clip_vclass *cls;
     uint32_t *strict;
     uint32_t *rep;                 /* per vertex: the earlier vertex with the same inputs */
+    bool rep_valid;                /* rep is this draw's (vertex_coords found the repeats) */
     unsigned *uniq;                /* the vertices computed (vertex_coords) */
     struct cs_emu_vertex *tri;     /* quads runs re-split as triangles */
     size_t cap_tri;
@@ -240,13 +241,21 @@ static bool needs_clipping(const struct cs_emu_plan *p, const struct cs_emu_vert
     float f[16];
     for (int i = 0; i < 16; i++)
         f[i] = (float)m[i];
-    for (size_t i = 0; i < n; i++) {
-        const GLfloat *o = v[i].pos;
-        float c[4];
-        for (int r = 0; r < 4; r++)
-            c[r] = f[r] * o[0] + f[4 + r] * o[1] + f[8 + r] * o[2] + f[12 + r] * o[3];
-        if (!(c[0] >= -c[3] && c[0] <= c[3] && c[1] >= -c[3] && c[1] <= c[3] &&
-              c[2] >= -c[3] && c[2] <= c[3]))
+    /* Without a branch per vertex: the answers of a block of vertices are and-ed (a NaN
+     * coordinate fails every comparison: outside, as before). */
+    for (size_t i = 0; i < n;) {
+        size_t end = n - i > 64 ? i + 64 : n;
+        unsigned inside = 1;
+        for (; i < end; i++) {
+            const GLfloat *o = v[i].pos;
+            float c[4];
+            for (int r = 0; r < 4; r++)
+                c[r] = f[r] * o[0] + f[4 + r] * o[1] + f[8 + r] * o[2] + f[12 + r] * o[3];
+            inside &= (unsigned)(c[0] >= -c[3]) & (unsigned)(c[0] <= c[3]) &
+                      (unsigned)(c[1] >= -c[3]) & (unsigned)(c[1] <= c[3]) &
+                      (unsigned)(c[2] >= -c[3]) & (unsigned)(c[2] <= c[3]);
+        }
+        if (!inside)
             return true;
     }
     return false;
@@ -326,6 +335,7 @@ struct emit {
     unsigned cpu_attrs;           /* CPU runs */
     signed char bound[CS_EMU_UNITS];
     bool cpu_state;
+    bool keep;                    /* the runs are a cache entry's: pack them once (clip_run::packed) */
     GLint active;
     bool color_sum_was;
     GLfloat color[4], secondary[4];
@@ -394,6 +404,25 @@ static void emit_two_sided(struct emit *e, const struct clip_run *r)
         h->glDisable(GL_CULL_FACE);
 }
 
+/* Run r as it is (its strips as one multi-draw), packed once and kept when it is a cache
+ * entry's (drawn again frame after frame: no packing then). */
+static void emit_plain(struct emit *e, const struct clip_run *r, GLenum mode, unsigned attrs)
+{
+    const GLint *first = r->nstrip ? r->first : NULL;
+    size_t nprim = r->nstrip ? r->nstrip : 1;
+    if (e->keep) {
+        struct clip_run *k = (struct clip_run *)r;        /* the cache's own, see clip_cache_find */
+        if (!k->packed)
+            k->packed = calloc(1, sizeof *k->packed);
+        if (k->packed && (k->packed->valid && k->packed->attrs == attrs ? true :
+                          clip_emit_pack(e->c, k->packed, r->v, r->n, attrs))) {
+            clip_emit_packed(e->c, &e->x->emitter, mode, k->packed, r->n, first, r->count, nprim);
+            return;
+        }
+    }
+    clip_emit_multi(e->c, &e->x->emitter, mode, r->v, r->n, attrs, first, r->count, nprim);
+}
+
 /* A run of whole quads: the host must split them as it would have split the program's draw
  * (e->quads02), but its choice for our draw depends on our draw's vertices (clipping).  When
  * the two differ, the run goes as triangles (0,1,3) (1,2,3) — the host's other split, whose
@@ -403,7 +432,7 @@ static void emit_quads(struct emit *e, const struct clip_run *r)
     /* Split along 0-2 for the program's draw: nothing of it needs clipping, so nothing of the
      * run does, and the host splits the run the same way. */
     if (e->quads02 || !quad_rule(e->x, e->p, CS_SOURCE_ARRAYS, r->v, r->n, e->hs)) {
-        clip_emit(e->c, &e->x->emitter, GL_QUADS, r->v, r->n, e->attrs);
+        emit_plain(e, r, GL_QUADS, e->attrs);
         return;
     }
     size_t nq = r->n / 4;
@@ -438,18 +467,16 @@ static void emit_run(struct emit *e, const struct clip_run *r)
     else if (r->mode == GL_QUADS)
         emit_quads(e, r);
     else
-        clip_emit_multi(e->c, &e->x->emitter, r->mode, r->v, r->n,
-                        r->kind == CLIP_CPU ? e->cpu_attrs : e->attrs, r->nstrip ? r->first : NULL,
-                        r->count, r->nstrip ? r->nstrip : 1);
+        emit_plain(e, r, r->mode, r->kind == CLIP_CPU ? e->cpu_attrs : e->attrs);
 }
 
 static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
                      const struct clip_build *b, const struct host_state *hs, unsigned attrs,
-                     bool quads02, const struct cs_emu_vertex *last)
+                     bool quads02, const struct cs_emu_vertex *last, bool keep)
 {
     const struct cs_host *h = c->host;
     struct emit e = { .c = c, .x = x, .quads02 = quads02, .p = p, .b = b, .hs = hs,
-                      .attrs = attrs, .cpu_attrs = attrs, .active = GL_TEXTURE0 };
+                      .attrs = attrs, .cpu_attrs = attrs, .keep = keep, .active = GL_TEXTURE0 };
     memset(e.bound, -1, sizeof e.bound);
     bool colors = b->any_cpu && hs->cpu_lighting;
     if (colors) {
@@ -524,15 +551,30 @@ static void coords_of(const struct cs_emu_plan *p, struct clip_ctx *x,
 
 /* What those depend on: the position, the normal and the coordinates of the units the layer
  * computes (cs_emu_texcoord's inputs; the plan is the draw's). */
+static inline uint32_t differ_words(const void *a, const void *b, size_t nwords)
+{
+    uint32_t d = 0;
+    for (size_t k = 0; k < nwords; k++) {
+        uint32_t x, y;
+        memcpy(&x, (const char *)a + 4 * k, sizeof x);
+        memcpy(&y, (const char *)b + 4 * k, sizeof y);
+        d |= x ^ y;
+    }
+    return d;
+}
+
+/* Bit for bit (as memcmp: -0 and 0 differ, a NaN equals its own bits), without a call. */
 static bool same_inputs(const struct cs_emu_vertex *a, const struct cs_emu_vertex *b,
                         unsigned units)
 {
-    if (memcmp(a->pos, b->pos, sizeof a->pos) != 0 || memcmp(a->normal, b->normal, sizeof a->normal) != 0)
-        return false;
+    _Static_assert(offsetof(struct cs_emu_vertex, normal) == 4 * sizeof(float) &&
+                   offsetof(struct cs_emu_vertex, color) == 7 * sizeof(float),
+                   "position and normal lead the record");
+    uint32_t d = differ_words(a, b, 7);
     for (unsigned u = 0; units >> u; u++)
-        if ((units & (1u << u)) && memcmp(a->tex[u], b->tex[u], sizeof a->tex[u]) != 0)
-            return false;
-    return true;
+        if (units & (1u << u))
+            d |= differ_words(a->tex[u], b->tex[u], 4);
+    return d == 0;
 }
 
 static unsigned input_hash(const struct cs_emu_vertex *v)
@@ -557,6 +599,7 @@ static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
     unsigned k3 = 3 * b->nunits, units = wv ? p->texgen_units : 0;
     for (unsigned k = 0; k < b->nunits; k++)
         units |= 1u << b->unit[k];
+    x->rep_valid = false;
     if (!x->seen && g->n >= 64)
         x->seen = calloc((size_t)1 << CLIP_SEEN_BITS, sizeof *x->seen);
     if (!x->seen || g->n < 64 || g->n > UINT32_MAX) {
@@ -584,11 +627,15 @@ static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
         }
     }
     coords_of(p, x, g, wv, x->uniq, nuniq);
+    x->rep_valid = true;
     for (size_t i = 0; i < g->n; i++) {
         size_t r = x->rep[i];
         if (r == i)
             continue;
-        memcpy(x->dir + k3 * i, x->dir + k3 * r, k3 * sizeof *x->dir);
+        if (k3 == 3)
+            memcpy(x->dir + 3 * i, x->dir + 3 * r, 3 * sizeof *x->dir);
+        else
+            memcpy(x->dir + k3 * i, x->dir + k3 * r, k3 * sizeof *x->dir);
         x->cls[i] = x->cls[r];
         x->strict[i] = x->strict[r];
         if (wv)
@@ -736,6 +783,7 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
                            .units_used = (attrs / CS_ATTR_TEX0) & ((1u << CS_EMU_UNITS) - 1) &
                                          ~p->cube_units,
                            .lead_floats = lead_floats(attrs | (hs->cpu_lighting ? CS_ATTR_COLOR | CS_ATTR_SECONDARY : 0)) };
+    d.rep = x->rep_valid ? x->rep : NULL;
     struct clip_window win;
     window_of(p, &win);
     d.window = &win;
@@ -771,7 +819,7 @@ static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct 
         cache_key(&x->key, p, g, b, &hs, attrs, quads02);
         hash = clip_cache_hash(&x->key, g->v);
         struct light_reader lr = { c, p };
-        const struct clip_cache_entry *e = clip_cache_find(&x->cache, hash, &x->key, g->v,
+        struct clip_cache_entry *e = clip_cache_find(&x->cache, hash, &x->key, g->v,
                                                            read_lighting, &lr);
         if (e) {
             struct clip_build view = *b;
@@ -782,7 +830,7 @@ static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct 
                 hs.two_side = e->key.lighting.two_side;
                 hs.separate_specular = e->key.lighting.separate_specular;
             }
-            emit_all(c, p, x, &view, &hs, attrs, quads02, last);
+            emit_all(c, p, x, &view, &hs, attrs, quads02, last, true);
             return;
         }
     }
@@ -792,7 +840,7 @@ static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct 
         cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
         return;
     }
-    emit_all(c, p, x, b, &hs, attrs, quads02, last);
+    emit_all(c, p, x, b, &hs, attrs, quads02, last, false);
     if (cache) {
         x->key.lit = lit;
         if (lit)

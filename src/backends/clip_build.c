@@ -110,6 +110,7 @@ void clip_build_free(struct clip_build *b)
     free(b->pool);
     free(b->gen);
     free(b->used);
+    free(b->memo);
     clip_split_free(&b->split);
     memset(b, 0, sizeof *b);
 }
@@ -215,12 +216,36 @@ static void copy_sent(const struct clip_build *b, const struct clip_draw *d,
             memcpy(o->tex[b->unit[k]], v->tex[b->unit[k]], sizeof o->tex[0]);
 }
 
-/* Original vertex i into *o, with run r's face coordinates. */
+struct clip_memo {
+    uint32_t stamp;
+    signed char face;
+    bool centre;
+    GLfloat tex[4];
+};
+
+/* Original vertex i into *o, with run r's face coordinates.  With one cube unit, a vertex
+ * whose representative (clip_draw::rep) was put with the same face and centre rule before in
+ * this draw takes the coordinates computed then: the same function of the same values. */
 static void put_orig(const struct clip_build *b, const struct clip_draw *d,
                      const struct clip_run *r, struct cs_emu_vertex *o, size_t i,
                      const bool *centre, int edge)
 {
     copy_sent(b, d, o, &d->v[i], false);
+    if (b->memo_live) {
+        struct clip_memo *m = &b->memo[d->rep[i]];
+        GLfloat *t = o->tex[b->unit[0]];
+        if (m->stamp == b->memo_stamp && m->face == r->face[0] && m->centre == centre[0]) {
+            memcpy(t, m->tex, sizeof m->tex);
+        } else {
+            const float *x = vdir(b, d, i);
+            double dd[3] = { x[0], x[1], x[2] };
+            face_coords(r->proj[0], r->tie[0], dd, centre[0], t);
+            *m = (struct clip_memo){ b->memo_stamp, r->face[0], centre[0], { t[0], t[1], t[2], t[3] } };
+        }
+        if (edge >= 0)
+            o->edge = (GLfloat)edge;
+        return;
+    }
     const float *x = vdir(b, d, i);
     for (unsigned k = 0; k < b->nunits; k++, x += 3) {
         double dd[3] = { x[0], x[1], x[2] };
@@ -1232,6 +1257,20 @@ bool clip_build_run(struct clip_build *b, const struct clip_draw *d)
     b->any_cpu = false;
     b->last = NULL;
     b->facing = 1;
+    b->memo_live = false;
+    if (b->nunits == 1 && d->rep && d->n <= UINT32_MAX) {
+        size_t cap = b->cap_memo;
+        if (grow((void **)&b->memo, &cap, d->n, sizeof *b->memo)) {
+            if (cap != b->cap_memo || ++b->memo_stamp == 0) {
+                memset(b->memo, 0, cap * sizeof *b->memo);
+                b->memo_stamp = 1;
+            }
+            b->cap_memo = cap;
+            b->memo_live = true;
+        }
+    }
     struct walk w = { b, d, NULL, 0 };
-    return walk(&w);
+    bool ok = walk(&w);
+    b->memo_live = false;
+    return ok;
 }

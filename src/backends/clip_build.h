@@ -31,6 +31,9 @@
 #include "clip_split.h"
 #include "emu.h"
 
+struct clip_packed;
+struct clip_memo;
+
 enum clip_kind { CLIP_HOST, CLIP_CPU };
 
 struct clip_run {
@@ -46,6 +49,9 @@ struct clip_run {
     GLsizei *count;
     size_t nstrip, cap_strip;
     double proj[CLIP_MAX_UNITS][16];  /* per unit: the face's projective matrix (src/core) */
+    /* A cache entry's runs (clip_cache.h): v packed for emission once, for the attributes
+     * packed->attrs (clip_emit.h's struct clip_packed; NULL until first drawn). */
+    struct clip_packed *packed;
     unsigned char tie[CLIP_MAX_UNITS][2];   /* per unit and row s', t': clip_tie_axes */
 };
 
@@ -77,6 +83,10 @@ struct clip_build {
     size_t cap_gen;
     unsigned char *used;              /* per split vertex: a corner of some piece */
     size_t cap_used;
+    struct clip_memo *memo;           /* one cube unit: per vertex its last face coordinates */
+    size_t cap_memo;
+    uint32_t memo_stamp;              /* memo[i] is this draw's when memo[i].stamp == memo_stamp */
+    bool memo_live;                   /* during clip_build_run with one cube unit and rep */
 };
 
 /** The draw being built. */
@@ -89,6 +99,9 @@ struct clip_draw {
     /* n, or NULL: per vertex the faces that contain its directions strictly, 3 bits per unit
      * (face + 1), 0 when some unit's direction lies on a face boundary. */
     const uint32_t *strict;
+    /* n, or NULL: per vertex an earlier (or the same) vertex whose directions are the same bit
+     * for bit, so that its face coordinates are too (a mesh sends each vertex several times). */
+    const uint32_t *rep;
     /* CPU runs' colours, per vertex (only vertices clip_build_mark marked are read), or NULL:
      * then CPU runs take the vertices' own colours. */
     const struct clip_lit *lit_front, *lit_back;

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /** \file clip_cache.c — runs kept for identical draws; see clip_cache.h. */
 #include "clip_cache.h"
+#include "clip_emit.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -47,14 +48,86 @@ bool clip_cache_enabled(struct clip_cache *c)
     return c->enabled;
 }
 
+/* What of a vertex a draw's runs depend on, given its key: the record's first 64 bytes
+ * (position, normal, colours, fog, edge flag: lighting, texgen and what is sent) and the
+ * coordinates of the units whose coordinates are read or sent (the key's attrs: the cube,
+ * texgen and SPHERE_MAP units and those the program gave).  The other units' coordinates are
+ * neither read nor sent, so two draws that differ only there have the same runs.  An entry
+ * keeps these fields only, packed: CLIP_HEAD_WORDS + 2 per unit 64-bit words a vertex. */
+#define CLIP_HEAD_WORDS (offsetof(struct cs_emu_vertex, tex) / sizeof(uint64_t))
+_Static_assert(offsetof(struct cs_emu_vertex, tex) == 8 * sizeof(uint64_t) &&
+               sizeof(((struct cs_emu_vertex *)0)->tex[0]) == 2 * sizeof(uint64_t),
+               "the record is whole 64-bit words up to each unit's coordinates");
+
+static unsigned key_units(const struct clip_cache_key *k)
+{
+    return (k->attrs / CS_ATTR_TEX0) & ((1u << CS_EMU_UNITS) - 1);
+}
+
+static size_t kept_words(const struct clip_cache_key *k)
+{
+    unsigned units = key_units(k), n = 0;
+    for (unsigned u = 0; u < CS_EMU_UNITS; u++)
+        n += (units >> u) & 1u;
+    return CLIP_HEAD_WORDS + 2 * n;
+}
+
+/* Vertex v's kept words into out (kept_words(k) of them). */
+static void keep_vertex(const struct clip_cache_key *k, const struct cs_emu_vertex *v, uint64_t *out)
+{
+    unsigned units = key_units(k);
+    memcpy(out, v, CLIP_HEAD_WORDS * sizeof *out);
+    out += CLIP_HEAD_WORDS;
+    for (unsigned u = 0; units >> u; u++)
+        if (units & (1u << u)) {
+            memcpy(out, v->tex[u], sizeof v->tex[u]);
+            out += 2;
+        }
+}
+
+/* 16 bytes at a time (GCC and Clang vector extension: SSE2 on x86-64, plain words elsewhere). */
+typedef uint64_t clip_v2 __attribute__((vector_size(16)));
+
+static inline clip_v2 load2(const void *p)
+{
+    clip_v2 v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+/* Bit for bit what keep_vertex kept, a block of vertices at a time (no branch per word). */
+static bool same_vertices(const struct clip_cache_key *k, const uint64_t *kept,
+                          const struct cs_emu_vertex *v)
+{
+    unsigned units = key_units(k), unit[CS_EMU_UNITS], nu = 0;
+    for (unsigned u = 0; u < CS_EMU_UNITS; u++)
+        if (units & (1u << u))
+            unit[nu++] = u;
+    size_t stride = kept_words(k);
+    for (size_t i = 0; i < k->n;) {
+        size_t end = k->n - i > 32 ? i + 32 : k->n;
+        clip_v2 d = { 0, 0 };
+        for (; i < end; i++, kept += stride) {
+            const char *x = (const char *)&v[i];
+            d |= (load2(kept) ^ load2(x)) | (load2(kept + 2) ^ load2(x + 16)) |
+                 (load2(kept + 4) ^ load2(x + 32)) | (load2(kept + 6) ^ load2(x + 48));
+            for (unsigned j = 0; j < nu; j++)
+                d |= load2(kept + CLIP_HEAD_WORDS + 2 * j) ^ load2(v[i].tex[unit[j]]);
+        }
+        if (d[0] | d[1])
+            return false;
+    }
+    return true;
+}
+
 static bool same_draw(const struct clip_cache_entry *e, const struct clip_cache_key *k,
                       const struct cs_emu_vertex *v)
 {
     return memcmp(&e->key, k, offsetof(struct clip_cache_key, lit)) == 0 &&
-           memcmp(e->verts, v, k->n * sizeof *v) == 0;
+           same_vertices(k, e->verts, v);
 }
 
-const struct clip_cache_entry *clip_cache_find(struct clip_cache *c, uint64_t hash,
+struct clip_cache_entry *clip_cache_find(struct clip_cache *c, uint64_t hash,
                                                const struct clip_cache_key *k,
                                                const struct cs_emu_vertex *v,
                                                void (*read_lighting)(void *ctx,
@@ -85,6 +158,10 @@ static void drop(struct clip_cache *c, size_t i)
         free(e->runs[r].back);
         free(e->runs[r].first);
         free(e->runs[r].count);
+        if (e->runs[r].packed) {
+            clip_packed_free(e->runs[r].packed);
+            free(e->runs[r].packed);
+        }
     }
     free(e->runs);
     free(e->verts);
@@ -127,6 +204,7 @@ static bool copy_runs(struct clip_cache_entry *e, const struct clip_build *b)
         d->v = d->back = NULL;
         d->first = NULL;
         d->count = NULL;
+        d->packed = NULL;
         d->cap = d->cap_back = s->n;
         d->cap_strip = s->nstrip;
         e->nrun = r + 1;
@@ -160,7 +238,7 @@ void clip_cache_offer(struct clip_cache *c, uint64_t hash, const struct clip_cac
         c->seen[c->seen_at++ % (sizeof c->seen / sizeof c->seen[0])] = hash;
         return;
     }
-    size_t bytes = k->n * sizeof *v;
+    size_t bytes = k->n * kept_words(k) * sizeof(uint64_t);
     for (size_t r = 0; r < b->nrun; r++)
         bytes += b->run[r].n * sizeof *v * (b->run[r].back ? 2 : 1) +
                  b->run[r].nstrip * (sizeof(GLint) + sizeof(GLsizei));
@@ -173,14 +251,16 @@ void clip_cache_offer(struct clip_cache *c, uint64_t hash, const struct clip_cac
     e->any_cpu = b->any_cpu;
     e->bytes = bytes;
     e->used = ++c->tick;
-    e->verts = malloc(bytes ? k->n * sizeof *v : 1);
+    e->verts = malloc(k->n ? k->n * kept_words(k) * sizeof(uint64_t) : 1);
     c->n++;
     c->bytes += bytes;
     if (!e->verts || !copy_runs(e, b)) {
         drop(c, c->n - 1);
         return;
     }
-    memcpy(e->verts, v, k->n * sizeof *v);
+    size_t stride = kept_words(k);
+    for (size_t i = 0; i < k->n; i++)
+        keep_vertex(k, &v[i], e->verts + i * stride);
 }
 
 void clip_cache_free(struct clip_cache *c)

@@ -31,7 +31,7 @@ struct clip_cache_key {
 struct clip_cache_entry {
     uint64_t hash;
     struct clip_cache_key key;
-    struct cs_emu_vertex *verts;
+    uint64_t *verts;                  /* what of each vertex the runs depend on (clip_cache.c) */
     struct clip_run *runs;
     size_t nrun, bytes;
     bool any_cpu;
@@ -51,8 +51,9 @@ struct clip_cache {
 uint64_t clip_cache_hash(const struct clip_cache_key *k, const struct cs_emu_vertex *v);
 
 /** A kept entry for exactly this draw, or NULL.  `lighting` is read only when the entry was
- * built with lighting (pass a function that fills it). */
-const struct clip_cache_entry *clip_cache_find(struct clip_cache *c, uint64_t hash,
+ * built with lighting (pass a function that fills it).  The caller may pack the entry's runs
+ * for emission (clip_run::packed: freed with the entry). */
+struct clip_cache_entry *clip_cache_find(struct clip_cache *c, uint64_t hash,
                                                const struct clip_cache_key *k,
                                                const struct cs_emu_vertex *v,
                                                void (*read_lighting)(void *ctx,

@@ -41,6 +41,56 @@ static void layout(unsigned attrs, unsigned units, struct clip_layout *l)
     l->stride = (unsigned)at;
 }
 
+/* The vertices' attributes of layout l into o (n * l->stride floats), edge flags into edges. */
+static void pack_into(const struct clip_layout *l, const struct cs_emu_vertex *v, size_t n,
+                      float *o, GLboolean *edges)
+{
+    /* The attributes sent, as (to, from, floats) copies of every vertex; copies that continue
+     * one another in both records (position and normal, say) are one. */
+    struct copy {
+        unsigned to, from, n;
+    } op[5 + CS_EMU_UNITS];
+    unsigned nop = 0;
+#define OP(off, field, count)                                                               \
+    if ((off) >= 0) {                                                                       \
+        unsigned to_ = (unsigned)(off), from_ = offsetof(struct cs_emu_vertex, field) / sizeof(float); \
+        if (nop && op[nop - 1].to + op[nop - 1].n == to_ && op[nop - 1].from + op[nop - 1].n == from_) \
+            op[nop - 1].n += (count);                                                       \
+        else                                                                                \
+            op[nop++] = (struct copy){ to_, from_, (count) };                               \
+    }
+    OP(0, pos, 4);
+    OP(l->normal, normal, 3);
+    OP(l->color, color, 4);
+    OP(l->secondary, secondary, 3);
+    OP(l->fog, fog, 1);
+    for (unsigned u = 0; u < CS_EMU_UNITS; u++)
+        OP(l->tex[u], tex[u], 4);
+#undef OP
+    for (size_t i = 0; i < n; i++, o += l->stride) {
+        const float *x = (const float *)&v[i];
+        for (unsigned k = 0; k < nop; k++) {
+            float *to = o + op[k].to;
+            const float *from = x + op[k].from;
+            switch (op[k].n) {          /* constant sizes: a few moves each */
+            case 1: memcpy(to, from, 1 * sizeof *to); break;
+            case 3: memcpy(to, from, 3 * sizeof *to); break;
+            case 4: memcpy(to, from, 4 * sizeof *to); break;
+            case 7: memcpy(to, from, 7 * sizeof *to); break;
+            case 8: memcpy(to, from, 8 * sizeof *to); break;
+            case 11: memcpy(to, from, 11 * sizeof *to); break;
+            case 12: memcpy(to, from, 12 * sizeof *to); break;
+            default:
+                for (unsigned j = 0; j < op[k].n; j++)
+                    to[j] = from[j];
+                break;
+            }
+        }
+        if (edges)
+            edges[i] = v[i].edge != 0.0F;
+    }
+}
+
 static bool pack(struct clip_emitter *e, const struct clip_layout *l, const struct cs_emu_vertex *v,
                  size_t n, bool edges)
 {
@@ -62,40 +112,7 @@ static bool pack(struct clip_emitter *e, const struct clip_layout *l, const stru
         e->edges = p;
         e->cap_edges = n;
     }
-    /* The attributes sent, as (to, from, floats) copies of every vertex. */
-    struct copy {
-        unsigned to, from, n;
-    } op[5 + CS_EMU_UNITS];
-    unsigned nop = 0;
-#define OP(off, field, count)                                                               \
-    if ((off) >= 0)                                                                         \
-        op[nop++] = (struct copy){ (unsigned)(off),                                        \
-                                   offsetof(struct cs_emu_vertex, field) / sizeof(float), (count) };
-    OP(0, pos, 4);
-    OP(l->normal, normal, 3);
-    OP(l->color, color, 4);
-    OP(l->secondary, secondary, 3);
-    OP(l->fog, fog, 1);
-    for (unsigned u = 0; u < CS_EMU_UNITS; u++)
-        OP(l->tex[u], tex[u], 4);
-#undef OP
-    float *o = e->buf;
-    for (size_t i = 0; i < n; i++, o += l->stride) {
-        const float *x = (const float *)&v[i];
-        for (unsigned k = 0; k < nop; k++) {
-            float *to = o + op[k].to;
-            const float *from = x + op[k].from;
-            to[0] = from[0];
-            if (op[k].n > 1) {
-                to[1] = from[1];
-                to[2] = from[2];
-                if (op[k].n > 3)
-                    to[3] = from[3];
-            }
-        }
-        if (edges)
-            e->edges[i] = v[i].edge != 0.0F;
-    }
+    pack_into(l, v, n, e->buf, edges ? e->edges : NULL);
     return true;
 }
 
@@ -134,26 +151,21 @@ static void arrays(struct cs_context *c, const struct clip_layout *l, const floa
 #undef ARRAY
 }
 
-void clip_emit_multi(struct cs_context *c, struct clip_emitter *e, GLenum mode,
-                     const struct cs_emu_vertex *v, size_t n, unsigned attrs, const GLint *first,
-                     const GLsizei *count, size_t nprim)
+static unsigned emit_units(const struct cs_context *c)
 {
-    if (!n || !nprim)
-        return;
-    const struct cs_host *h = c->host;
     unsigned units = c->st.nunits < CS_EMU_UNITS ? c->st.nunits : CS_EMU_UNITS;
-    if (!multitexture(c))
-        units = 1;
-    struct clip_layout l;
-    layout(attrs, units, &l);
-    bool edges = attrs & CS_ATTR_EDGE;
-    if (!pack(e, &l, v, n, edges)) {
-        cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
-        return;
-    }
+    return multitexture(c) ? units : 1;
+}
+
+static void draw_packed(struct cs_context *c, struct clip_emitter *e, GLenum mode,
+                        const struct clip_layout *l, const float *buf, const GLboolean *edges,
+                        size_t n, unsigned attrs, const GLint *first, const GLsizei *count,
+                        size_t nprim, unsigned units)
+{
+    const struct cs_host *h = c->host;
     struct cs_emu_client_save saved;
     cs_emu_client_draw_begin(c, &saved);
-    arrays(c, &l, e->buf, edges ? e->edges : NULL, units);
+    arrays(c, l, buf, edges, units);
     if (!first)
         h->glDrawArrays(mode, 0, (GLsizei)n);
     else if (h->glMultiDrawArrays && nprim > 1)
@@ -163,6 +175,65 @@ void clip_emit_multi(struct cs_context *c, struct clip_emitter *e, GLenum mode,
             h->glDrawArrays(mode, first[k], count[k]);
     cs_emu_client_draw_end(c, &saved);
     e->emitted |= attrs;
+}
+
+void clip_emit_multi(struct cs_context *c, struct clip_emitter *e, GLenum mode,
+                     const struct cs_emu_vertex *v, size_t n, unsigned attrs, const GLint *first,
+                     const GLsizei *count, size_t nprim)
+{
+    if (!n || !nprim)
+        return;
+    unsigned units = emit_units(c);
+    struct clip_layout l;
+    layout(attrs, units, &l);
+    bool edges = attrs & CS_ATTR_EDGE;
+    if (!pack(e, &l, v, n, edges)) {
+        cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
+        return;
+    }
+    draw_packed(c, e, mode, &l, e->buf, edges ? e->edges : NULL, n, attrs, first, count, nprim,
+                units);
+}
+
+bool clip_emit_pack(struct cs_context *c, struct clip_packed *p, const struct cs_emu_vertex *v,
+                    size_t n, unsigned attrs)
+{
+    struct clip_layout l;
+    layout(attrs, emit_units(c), &l);
+    bool edges = attrs & CS_ATTR_EDGE;
+    float *buf = malloc((n ? n : 1) * l.stride * sizeof *buf);
+    GLboolean *eb = edges ? malloc(n ? n : 1) : NULL;
+    if (!buf || (edges && !eb)) {
+        free(buf);
+        free(eb);
+        return false;
+    }
+    pack_into(&l, v, n, buf, eb);
+    clip_packed_free(p);
+    p->buf = buf;
+    p->edges = eb;
+    p->attrs = attrs;
+    p->valid = true;
+    return true;
+}
+
+void clip_emit_packed(struct cs_context *c, struct clip_emitter *e, GLenum mode,
+                      const struct clip_packed *p, size_t n, const GLint *first,
+                      const GLsizei *count, size_t nprim)
+{
+    if (!n || !nprim)
+        return;
+    unsigned units = emit_units(c);
+    struct clip_layout l;
+    layout(p->attrs, units, &l);
+    draw_packed(c, e, mode, &l, p->buf, p->edges, n, p->attrs, first, count, nprim, units);
+}
+
+void clip_packed_free(struct clip_packed *p)
+{
+    free(p->buf);
+    free(p->edges);
+    memset(p, 0, sizeof *p);
 }
 
 void clip_emit(struct cs_context *c, struct clip_emitter *e, GLenum mode,

@@ -29,6 +29,23 @@ void clip_emit_multi(struct cs_context *c, struct clip_emitter *e, GLenum mode,
                      const struct cs_emu_vertex *v, size_t n, unsigned attrs, const GLint *first,
                      const GLsizei *count, size_t nprim);
 
+/** A run's vertices packed once for emission (a cache entry's runs, drawn frame after frame). */
+struct clip_packed {
+    float *buf;
+    GLboolean *edges;              /* when attrs has CS_ATTR_EDGE */
+    unsigned attrs;
+    bool valid;
+};
+
+/** Pack n vertices for attrs into p (replacing what it held); false when out of memory. */
+bool clip_emit_pack(struct cs_context *c, struct clip_packed *p, const struct cs_emu_vertex *v,
+                    size_t n, unsigned attrs);
+/** clip_emit_multi of vertices packed by clip_emit_pack (p->attrs). */
+void clip_emit_packed(struct cs_context *c, struct clip_emitter *e, GLenum mode,
+                      const struct clip_packed *p, size_t n, const GLint *first,
+                      const GLsizei *count, size_t nprim);
+void clip_packed_free(struct clip_packed *p);
+
 /** Put the current values of what was sent back to those of `last` (the draw's last vertex:
  * the program's current values after its draw). */
 void clip_emit_restore(struct cs_context *c, struct clip_emitter *e, const struct cs_emu_vertex *last);
