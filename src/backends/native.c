@@ -401,11 +401,69 @@ static void GLAPIENTRY tm_glMatrixMode(GLenum mode)
         set_matrix_mode(c, mode);
 }
 
+/* Mesa 22.3 (llvmpipe and softpipe): after glPopAttrib has restored the current values
+ * (CURRENT_BIT), the next draw can still use one set before the pop — a glTexCoord after a
+ * texture upload inside the pushed frame (tests/FINDINGS.md, seed 4553) — though glGet reports
+ * the restored one.  GL 1.3 6.1.14: PopAttrib restores "the values of the state variables";
+ * setting the reported values again makes the host draw with them.  Not while compiling (the
+ * calls would go into the list) nor inside Begin/End (PopAttrib is an error there). */
+static void reissue_current(struct cs_context *c)
+{
+    const struct cs_host *h = c->host;
+    if (c->st.compiling || c->st.in_begin)
+        return;
+    /* Every value is read before any is set: once one is set, the next query takes the stale
+     * ones into the reported state too. */
+    struct {
+        GLfloat normal[4], color[4], secondary[4], fog[4], tex[CS_MAX_UNITS][4];
+        GLboolean edge;
+    } cur = { .edge = GL_TRUE };
+    bool v14 = c->info.major > 1 || c->info.minor >= 4;
+    bool multi = c->info.multitexture && h->glActiveTexture && h->glMultiTexCoord4fv;
+    h->glGetFloatv(GL_CURRENT_NORMAL, cur.normal);
+    h->glGetFloatv(GL_CURRENT_COLOR, cur.color);
+    if (v14) {
+        h->glGetFloatv(GL_CURRENT_SECONDARY_COLOR, cur.secondary);
+        h->glGetFloatv(GL_CURRENT_FOG_COORD, cur.fog);
+    }
+    h->glGetBooleanv(GL_EDGE_FLAG, &cur.edge);
+    GLint active = GL_TEXTURE0, coords = 1;
+    if (multi) {
+        h->glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
+        h->glGetIntegerv(GL_MAX_TEXTURE_COORDS, &coords);
+    }
+    coords = coords < CS_MAX_UNITS ? coords : CS_MAX_UNITS;
+    for (GLint u = 0; u < coords; u++) {
+        if (multi)
+            h->glActiveTexture(GL_TEXTURE0 + (GLenum)u);
+        h->glGetFloatv(GL_CURRENT_TEXTURE_COORDS, cur.tex[u]);
+    }
+    h->glNormal3fv(cur.normal);
+    h->glColor4fv(cur.color);
+    if (v14) {
+        h->glSecondaryColor3fv(cur.secondary);
+        h->glFogCoordf(cur.fog[0]);
+    }
+    h->glEdgeFlag(cur.edge);
+    for (GLint u = 0; u < coords; u++) {
+        if (multi)
+            h->glMultiTexCoord4fv(GL_TEXTURE0 + (GLenum)u, cur.tex[u]);
+        else
+            h->glTexCoord4fv(cur.tex[u]);
+    }
+    if (multi)
+        h->glActiveTexture((GLenum)active);
+}
+
 static void GLAPIENTRY tm_glPopAttrib(void)
 {
     struct cs_context *c = cs_ctx();
+    int d = c->st.attrib_depth;
+    bool current = d > 0 && c->st.attrib && (c->st.attrib[d - 1].mask & GL_CURRENT_BIT);
     nat(c)->base.glPopAttrib();
     relearn_matrix_state(c);
+    if (current)
+        reissue_current(c);
 }
 
 /* A list compiled must have its draws seen (they start its drawing segments, track.c), even if
@@ -484,8 +542,10 @@ static void set_wrapping(struct cs_context *c, bool on)
 #undef SLOT
     n->wrapping = on;
     n->wrapping_for_list = false;
-    if (on)
+    if (on) {
         learn_matrix_state(c);              /* nothing was followed while not wrapping */
+        reissue_current(c);                 /* a pop before it may have left a stale value */
+    }
     else
         set_matrix_slots(c);
 }

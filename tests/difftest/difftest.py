@@ -29,7 +29,8 @@ image are compared.  The rules (README.md says why):
   D5 Mesa's spurious INVALID_OPERATION in a COMPILE_AND_EXECUTE list, D6 the value Mesa's
   GetTexLevelParameterfv writes when it fails, D7 a face level's texels Mesa lost when the
   object's level 0 was specified, D8 the stale colour after a list with a colour array and then
-  per-vertex colours (all four found by this tester, README) —
+  per-vertex colours, D9 a current value set before a glPopAttrib(CURRENT_BIT) that Mesa still
+  draws with (all five found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
@@ -280,14 +281,46 @@ def colours_after_colour_array(ops):
     return False
 
 
+GL_CURRENT_BIT = 0x1
+
+
+def attrib_mask(word):
+    """PushAttrib's mask word as a number (a GL_*_BIT name, GL_ALL_ATTRIB_BITS or 0x...)."""
+    names = {'GL_CURRENT_BIT': GL_CURRENT_BIT, 'GL_ALL_ATTRIB_BITS': 0xFFFFFFFF}
+    if word in names:
+        return names[word]
+    try:
+        return int(word, 0)
+    except ValueError:
+        return 0                          # another named group: not the current values
+
+
+def pops_current(ops, stack):
+    """D9 (README): do these executed ops pop a frame pushed with CURRENT_BIT?  stack holds the
+    masks pushed so far (updated)."""
+    hit = False
+    for w in ops:
+        if w[0] == 'PushAttrib' and len(w) > 1:
+            stack.append(attrib_mask(w[1]))
+        elif w[0] == 'PopAttrib' and stack:
+            hit |= bool(stack.pop() & GL_CURRENT_BIT)
+    return hit
+
+
 def triggers(native):
     """Op index of the first occurrence of each documented Mesa deviation in the native run."""
     t = {}
     compiling, mode, last_fmt = False, '', None
     lists, body, name = {}, [], None
+    stack = []
     for k, op, res in native.ops:
         w = op.split()
         ok = res.startswith('e=0')
+        executed = not (compiling and mode == 'GL_COMPILE')
+        if w[0] in ('PushAttrib', 'PopAttrib') and ok and executed and pops_current([w], stack):
+            t.setdefault('D9', k)
+        if w[0] == 'CallList' and len(w) > 1 and pops_current(lists.get(w[1], []), stack):
+            t.setdefault('D9', k)
         if compiling and w[0] != 'EndList':
             body.append(w)
         if w[0] == 'EndList' and ok and compiling and name is not None:

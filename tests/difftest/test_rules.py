@@ -109,6 +109,27 @@ def test_d8():
     check('D8 needs the list called', dt.triggers(seq(*body[:4])).get('D8'), None)
 
 
+def test_d9():
+    """D9: a PopAttrib of a frame pushed with CURRENT_BIT (or every bit), executed or in a list
+    called; not a frame of other bits, not a pop compiled only."""
+    def at(*ops):
+        return dt.triggers(seq(*ops)).get('D9')
+    check('D9 fires at the pop of a CURRENT_BIT frame',
+          at('PushAttrib GL_CURRENT_BIT | e=0', 'TexCoord4f 1 0 0 1 | e=0', 'PopAttrib | e=0'), 2)
+    check('D9 fires for GL_ALL_ATTRIB_BITS', at('PushAttrib GL_ALL_ATTRIB_BITS | e=0',
+                                                'PopAttrib | e=0'), 1)
+    check('D9 needs the current bit', at('PushAttrib GL_TEXTURE_BIT | e=0', 'PopAttrib | e=0',
+                                         'PushAttrib 0x42000 | e=0', 'PopAttrib | e=0'), None)
+    check('D9 pops in order: the inner frame is the texture one',
+          at('PushAttrib GL_CURRENT_BIT | e=0', 'PushAttrib GL_TEXTURE_BIT | e=0',
+             'PopAttrib | e=0'), None)
+    check('D9 ignores a pop compiled, fires where the list is called',
+          at('PushAttrib GL_CURRENT_BIT | e=0', 'NewList 2 GL_COMPILE | e=0', 'PopAttrib | e=0',
+             'EndList | e=0', 'CallList 2 | e=0'), 4)
+    check('D9 needs a successful pop', at('PushAttrib GL_CURRENT_BIT | e=0',
+                                          'PopAttrib | e=INVALID_OPERATION'), None)
+
+
 def test_d7_notes(runner):
     """dt_judge.c: where the program notes D7 (a level-0 image that does not fit the object's
     images of levels >= 1), run on the raw host."""
@@ -269,6 +290,7 @@ def main():
     test_d5_bad_in_begin()
     test_d7()
     test_d8()
+    test_d9()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
         test_d7_notes(runner)
