@@ -6,6 +6,7 @@
                        [--batch B] [--out DIR] [--shrink] [--driver softpipe|llvmpipe]
     difftest.py replay --exe EXE --launcher L [--backend clip] FILE.seq...
     difftest.py shrink --exe EXE --launcher L [--backend clip] --seed S [--save NAME --why TEXT]
+    difftest.py report [--seeds-max K] DIR...      # the merged report of runs' --out DIRs
 
 The same sequences (tests/difftest/cubeshim-difftest, a seed each) run on the raw host and
 through `cubeshim --backend B`; every op's glGetError list, every query result and the final
@@ -26,7 +27,10 @@ image are compared.  The rules (README.md says why):
   D2 a bordered TexImage/CopyTexImage that succeeded, D3 a cube proxy TexImage2D compiled into
   a display list, D4 an empty face's TEXTURE_INTERNAL_FORMAT (raw says GL_RGBA, the spec 1),
   D5 Mesa's spurious INVALID_OPERATION in a COMPILE_AND_EXECUTE list, D6 the value Mesa's
-  GetTexLevelParameterfv writes when it fails (both found by this tester, README) —
+  GetTexLevelParameterfv writes when it fails, D7 a face level's texels Mesa lost when the
+  object's level 0 was specified, D8 the stale colour after a list with a colour array and then
+  per-vertex colours, D9 a current value set before a glPopAttrib(CURRENT_BIT) that Mesa still
+  draws with (all five found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
@@ -36,6 +40,7 @@ Exit 0 when no failure, 1 otherwise, 77 when the backend is not built (the layer
 import argparse
 import fnmatch
 import base64
+import json
 import os
 import re
 import subprocess
@@ -261,13 +266,67 @@ def restores_current(w):
     return w[0] == 'Arrays' and len(w) > 1 and w[1] != 'ArrayElement'
 
 
+def colours_after_colour_array(ops):
+    """D8 (README): a list's ops hold an array draw with a colour array, then a draw that sends
+    colours per vertex (a Prim with C, a Sphere with C)."""
+    arrays = False
+    for w in ops:
+        fmt = draw_format(w)
+        if fmt is None:
+            continue
+        if w[0] == 'Arrays' and 'C' in fmt:
+            arrays = True
+        elif arrays and 'C' in fmt:
+            return True
+    return False
+
+
+GL_CURRENT_BIT = 0x1
+
+
+def attrib_mask(word):
+    """PushAttrib's mask word as a number (a GL_*_BIT name, GL_ALL_ATTRIB_BITS or 0x...)."""
+    names = {'GL_CURRENT_BIT': GL_CURRENT_BIT, 'GL_ALL_ATTRIB_BITS': 0xFFFFFFFF}
+    if word in names:
+        return names[word]
+    try:
+        return int(word, 0)
+    except ValueError:
+        return 0                          # another named group: not the current values
+
+
+def pops_current(ops, stack):
+    """D9 (README): do these executed ops pop a frame pushed with CURRENT_BIT?  stack holds the
+    masks pushed so far (updated)."""
+    hit = False
+    for w in ops:
+        if w[0] == 'PushAttrib' and len(w) > 1:
+            stack.append(attrib_mask(w[1]))
+        elif w[0] == 'PopAttrib' and stack:
+            hit |= bool(stack.pop() & GL_CURRENT_BIT)
+    return hit
+
+
 def triggers(native):
     """Op index of the first occurrence of each documented Mesa deviation in the native run."""
     t = {}
     compiling, mode, last_fmt = False, '', None
+    lists, body, name = {}, [], None
+    stack = []
     for k, op, res in native.ops:
         w = op.split()
         ok = res.startswith('e=0')
+        executed = not (compiling and mode == 'GL_COMPILE')
+        if w[0] in ('PushAttrib', 'PopAttrib') and ok and executed and pops_current([w], stack):
+            t.setdefault('D9', k)
+        if w[0] == 'CallList' and len(w) > 1 and pops_current(lists.get(w[1], []), stack):
+            t.setdefault('D9', k)
+        if compiling and w[0] != 'EndList':
+            body.append(w)
+        if w[0] == 'EndList' and ok and compiling and name is not None:
+            lists[name] = body
+        if w[0] == 'CallList' and len(w) > 1 and colours_after_colour_array(lists.get(w[1], [])):
+            t.setdefault('D8', k)
         if w[0] in ('TexImage2D', 'CopyTexImage2D') and ok:
             border = w[6] if w[0] == 'TexImage2D' else (w[8] if len(w) > 8 else '0')
             if border == '1':
@@ -277,15 +336,19 @@ def triggers(native):
         if compiling and mode == 'GL_COMPILE_AND_EXECUTE':
             # D5 (README): a draw that brings a vertex attribute (or a larger size) the previous
             # draw of the list did not have makes the list's next command report
-            # INVALID_OPERATION; an array draw's next commands are its own (dt_draw.c sets the
-            # current values it left indeterminate back), so the error lands on the draw's op
+            # INVALID_OPERATION, and the host's Begin/End errors are wrong from then on; an
+            # array draw's next commands are its own (dt_draw.c sets the current values it left
+            # indeterminate back), and so are a BadInBegin's (its forbidden call comes after its
+            # glNormal3f and glVertex3f), so the error lands on the draw's op
             fmt = draw_format(w)
             if fmt is not None:
                 if last_fmt is not None and any(n > last_fmt.get(a, 0) for a, n in fmt.items()):
-                    t.setdefault('D5', k if restores_current(w) else k + 1)
+                    own = restores_current(w) or w[0] == 'BadInBegin'
+                    t.setdefault('D5', k if own else k + 1)
                 last_fmt = fmt
         if w[0] == 'NewList' and ok:
             compiling, mode, last_fmt = True, w[2] if len(w) > 2 else '', None
+            body, name = [], w[1] if len(w) > 1 else None
         if w[0] == 'EndList' and ok:
             compiling = False
     for k, note in native.notes:
@@ -326,6 +389,20 @@ def d6(raw_item, other_item):
     return e1 == e2 and e1 != 'e=0' and v1 != '' and v2 == ''
 
 
+def d7(native, where, raw_item, other_item):
+    """D7 (README, found by this tester): a GetTexImage of a face level >= 1 that the native
+    run's notes (dt_judge.c) mark as possibly lost by Mesa 22.3 when a level-0 image that does
+    not fit it was specified on the object (OpenGL 1.3, 3.8.1: a TexImage2D defines "the image
+    indicated by level" of its target, no other); both sides return the same size, without
+    error, with other bytes."""
+    op, r1 = raw_item
+    _, r2 = other_item
+    if op.split()[0] != 'GetTexImage' or (where, 'D7') not in native.notes:
+        return False
+    b1, b2 = r1.split(' hash=')[0], r2.split(' hash=')[0]
+    return b1 == b2 and b1.startswith('e=0 bytes=')
+
+
 def classify(where, raw, other, native, masks=None, b_is_native=False):
     """'ok', 'host-deviation:Dn', 'backend', 'layer', 'three-way', 'native' or 'crash'.
     masks = (raw, other, native) mask images, for an image item.  When B is the native backend
@@ -348,6 +425,8 @@ def classify(where, raw, other, native, masks=None, b_is_native=False):
         return 'host-deviation:D4'
     if where != 'image' and d6(r_item, o_item) and (n_eq_o or b_is_native):
         return 'host-deviation:D6'
+    if where != 'image' and d7(native, where, r_item, o_item) and (n_eq_r or b_is_native):
+        return 'host-deviation:D7'       # native passes Mesa's lost texels through
     found = triggers(native)
     at = len(raw.ops) if where == 'image' else where
     if found.get('D5', at + 1) <= at:
@@ -654,22 +733,59 @@ def save_reproducer(path, fields, lines):
         f.write('\n'.join(lines) + '\n')
 
 
-def report(a, runner, judge, counts, results, secs):
+def write_results(path, counts, results, secs):
+    """OUT/results.tsv: the counts per class and every divergent sequence, one per line (what
+    `difftest.py report` merges: a long run goes in chunks, scripts/difftest --chunk)."""
+    with open(path + '.tmp', 'w') as f:
+        f.write('# counts\t%s\t%.1f\n' % (json.dumps(counts, sort_keys=True), secs))
+        for s, cls, where, desc, sig in results:
+            f.write('%d\t%s\t%s\t%s\t%s\n' % (s, cls, where, sig,
+                                                desc.replace('\t', ' ').replace('\n', ' ')))
+    os.replace(path + '.tmp', path)
+
+
+def read_results(path):
+    """(counts, results, secs) of a results.tsv; None when it is missing or incomplete."""
+    try:
+        with open(path) as f:
+            lines = f.read().splitlines()
+    except OSError:
+        return None
+    if not lines or not lines[0].startswith('# counts\t'):
+        return None
+    _, counts, secs = lines[0].split('\t')
+    results = []
+    for l in lines[1:]:
+        s, cls, where, sig, desc = l.split('\t', 4)
+        results.append((int(s), cls, int(where) if where.isdigit() else where, desc, sig))
+    return json.loads(counts), results, float(secs)
+
+
+def print_groups(counts, results, secs, b, seeds_max=40):
     total = sum(counts.values())
     print('%d sequences in %.1f s (%.1f ms each, raw and %s side by side): %s' % (
-        total, secs, 1000 * secs / max(total, 1), side_b(a),
+        total, secs, 1000 * secs / max(total, 1), b,
         ', '.join('%s %d' % kv for kv in sorted(counts.items()))))
     groups = {}
     for r in results:
         groups.setdefault((r[1], r[4]), []).append(r)
-    fails = [r for r in results if not r[1].startswith('host-')]
     print('%d kinds of divergence:' % len(groups))
-    for (cls, sig), rs in sorted(groups.items(), key=lambda kv: -len(kv[1])):
+    for (cls, sig), rs in sorted(groups.items(), key=lambda kv: (-len(kv[1]), kv[0])):
         s, _, where, desc, _ = rs[0]
         print('  %-16s %-48s %5d  e.g. seed %d at %s: %s' % (cls, sig, len(rs), s, where,
                                                            desc[:160]))
         if not cls.startswith('host-'):
-            print('      seeds: ' + ' '.join(str(r[0]) for r in rs[:40]))
+            print('      seeds: ' + ' '.join(str(r[0]) for r in rs[:seeds_max or None]))
+    return groups
+
+
+def report(a, runner, judge, counts, results, secs):
+    total = sum(counts.values())
+    if a.out:
+        os.makedirs(a.out, exist_ok=True)
+        write_results(os.path.join(a.out, 'results.tsv'), counts, results, secs)
+    groups = print_groups(counts, results, secs, side_b(a))
+    fails = [r for r in results if not r[1].startswith('host-')]
     shrunk, last_reproducer = 0, None
     for (cls, sig), rs in sorted(groups.items(), key=lambda kv: -len(kv[1])):
         if not a.shrink or cls.startswith('host-') or shrunk >= a.shrink_max:
@@ -824,12 +940,38 @@ def cmd_shrink(a):
     return 1
 
 
+def cmd_report(a):
+    """The merged report of the runs whose --out directories (or results.tsv files) are given."""
+    counts, results, secs, missing = {}, [], 0.0, []
+    for path in a.files:
+        got = read_results(os.path.join(path, 'results.tsv') if os.path.isdir(path) else path)
+        if got is None:
+            missing.append(path)
+            continue
+        for k, v in got[0].items():
+            counts[k] = counts.get(k, 0) + v
+        results += got[1]
+        secs += got[2]
+    if not a.files or len(missing) == len(a.files):
+        print('cubeshim: error: difftest.py report: no results.tsv in %s' % (' '.join(a.files) or
+                                                                             'no directory given'))
+        return 2
+    results.sort(key=lambda r: r[0])
+    print_groups(counts, results, secs, a.backend, a.seeds_max)
+    for m in missing:
+        print('incomplete: no finished run in %s' % m)
+    fails = [r for r in results if not r[1].startswith('host-')]
+    print('PASS' if not fails and not missing else 'FAIL: %d diverging sequences%s' % (
+        len(fails), ', %d runs missing' % len(missing) if missing else ''))
+    return 1 if fails or missing else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('command', choices=('run', 'replay', 'shrink'))
+    ap.add_argument('command', choices=('run', 'replay', 'shrink', 'report'))
     ap.add_argument('files', nargs='*')
-    ap.add_argument('--exe', required=True)
-    ap.add_argument('--launcher', required=True)
+    ap.add_argument('--exe')
+    ap.add_argument('--launcher')
     ap.add_argument('--backend', default='clip')
     ap.add_argument('--force-backend', action='store_true', help='replay: ignore the files\' backend')
     ap.add_argument('--fault', help='the other side is the raw host with tests/difftest/fault.c '
@@ -855,10 +997,15 @@ def main():
     ap.add_argument('--stop-after', type=int, default=0, help='stop after this many failures')
     ap.add_argument('--reproducer-max', type=int, default=0)
     ap.add_argument('--reproducer-has')
+    ap.add_argument('--seeds-max', type=int, default=40,
+                    help='report: seeds listed per kind (0: all)')
     a = ap.parse_intermixed_args()
     a.gen_args = ['--exact-filtering'] if a.exact_filtering else []
+    if a.command != 'report' and not (a.exe and a.launcher):
+        ap.error('%s needs --exe and --launcher' % a.command)
     try:
-        return {'run': cmd_run, 'replay': cmd_replay, 'shrink': cmd_shrink}[a.command](a)
+        return {'run': cmd_run, 'replay': cmd_replay, 'shrink': cmd_shrink,
+                'report': cmd_report}[a.command](a)
     except BackendMissing as e:
         print('SKIP: ' + str(e))
         return SKIP

@@ -60,6 +60,106 @@ def test_d6():
                      seq(iv + ' | e=INVALID_ENUM v=')), 'layer')
 
 
+def test_d5_bad_in_begin():
+    """D5: a BadInBegin that itself brings the list's new attribute (glNormal3f after a glRect's
+    glVertex2f): its forbidden call is the command after it, inside the op."""
+    lines = ['NewList 1 GL_COMPILE_AND_EXECUTE | e=0', 'Rect -0.2 -0.8 0.6 0.3 | e=0']
+    raw = seq(*lines, 'BadInBegin ActiveTexture | e=0 v=')
+    spec = seq(*lines, 'BadInBegin ActiveTexture | e=INVALID_OPERATION v=')
+    check('D5: BadInBegin bringing a normal after a glRect', classified(raw, spec, raw),
+          'host-deviation:D5')
+    plain = ['NewList 1 GL_COMPILE_AND_EXECUTE | e=0']
+    check('D5 needs the new attribute: a BadInBegin first in its list',
+          classified(seq(*plain, 'BadInBegin ActiveTexture | e=0 v='),
+                     seq(*plain, 'BadInBegin ActiveTexture | e=INVALID_OPERATION v='),
+                     seq(*plain, 'BadInBegin ActiveTexture | e=0 v=')), 'backend')
+
+
+def with_notes(s, notes):
+    s.notes = list(notes)
+    return s
+
+
+def test_d7():
+    """D7: a GetTexImage the native run's notes mark as an image Mesa may have lost."""
+    q = 'GetTexImage GL_TEXTURE_CUBE_MAP_NEGATIVE_X 1 GL_RGBA GL_UNSIGNED_BYTE'
+    spec = seq(q + ' | e=0 bytes=16 hash=130776d789eb43c5')
+    lost = seq(q + ' | e=0 bytes=16 hash=88201fb960ff6465')
+    noted = with_notes(seq(q + ' | e=0 bytes=16 hash=88201fb960ff6465'), [(0, 'D7')])
+    check('D7: raw and native lost the texels, B kept them', classified(lost, spec, noted),
+          'host-deviation:D7')
+    check('D7 needs the note', classified(lost, spec, lost), 'backend')
+    check('D7 needs native to agree with the raw host (its texels are the host\'s)',
+          classified(lost, spec, with_notes(seq(q + ' | e=0 bytes=16 hash=1'), [(0, 'D7')])),
+          'three-way')
+    short = seq(q + ' | e=0 bytes=4 hash=130776d789eb43c5')
+    check('D7 needs the same size', classified(lost, short, noted), 'backend')
+
+
+def test_d8():
+    """D8: a list that draws from a colour array and then sends colours per vertex; the rule
+    fires at the list's call, in that order only."""
+    body = ['NewList 3 GL_COMPILE | e=0', 'Arrays DrawArrays GL_TRIANGLES 3 VC 77 | e=0',
+            'Prim GL_QUADS C4f+V3f 4 | e=0', 'EndList | e=0', 'CallList 3 | e=0']
+    check('D8 fires at the CallList of such a list', dt.triggers(seq(*body)).get('D8'), 4)
+    swapped = [body[0], body[2], body[1]] + body[3:]
+    check('D8 needs the colour array first', dt.triggers(seq(*swapped)).get('D8'), None)
+    plain = [body[0], 'Arrays DrawArrays GL_TRIANGLES 3 VN 77 | e=0'] + body[2:]
+    check('D8 needs a colour array', dt.triggers(seq(*plain)).get('D8'), None)
+    check('D8 needs the list called', dt.triggers(seq(*body[:4])).get('D8'), None)
+
+
+def test_d9():
+    """D9: a PopAttrib of a frame pushed with CURRENT_BIT (or every bit), executed or in a list
+    called; not a frame of other bits, not a pop compiled only."""
+    def at(*ops):
+        return dt.triggers(seq(*ops)).get('D9')
+    check('D9 fires at the pop of a CURRENT_BIT frame',
+          at('PushAttrib GL_CURRENT_BIT | e=0', 'TexCoord4f 1 0 0 1 | e=0', 'PopAttrib | e=0'), 2)
+    check('D9 fires for GL_ALL_ATTRIB_BITS', at('PushAttrib GL_ALL_ATTRIB_BITS | e=0',
+                                                'PopAttrib | e=0'), 1)
+    check('D9 needs the current bit', at('PushAttrib GL_TEXTURE_BIT | e=0', 'PopAttrib | e=0',
+                                         'PushAttrib 0x42000 | e=0', 'PopAttrib | e=0'), None)
+    check('D9 pops in order: the inner frame is the texture one',
+          at('PushAttrib GL_CURRENT_BIT | e=0', 'PushAttrib GL_TEXTURE_BIT | e=0',
+             'PopAttrib | e=0'), None)
+    check('D9 ignores a pop compiled, fires where the list is called',
+          at('PushAttrib GL_CURRENT_BIT | e=0', 'NewList 2 GL_COMPILE | e=0', 'PopAttrib | e=0',
+             'EndList | e=0', 'CallList 2 | e=0'), 4)
+    check('D9 needs a successful pop', at('PushAttrib GL_CURRENT_BIT | e=0',
+                                          'PopAttrib | e=INVALID_OPERATION'), None)
+
+
+def test_d7_notes(runner):
+    """dt_judge.c: where the program notes D7 (a level-0 image that does not fit the object's
+    images of levels >= 1), run on the raw host."""
+    nx1 = 'TexImage2D GL_TEXTURE_CUBE_MAP_NEGATIVE_X 1 GL_ALPHA 2 2 0 GL_RGBA GL_UNSIGNED_BYTE 834'
+    nz0 = 'TexImage2D GL_TEXTURE_CUBE_MAP_NEGATIVE_Z 0 GL_RGBA 4 4 0 GL_RGBA GL_UNSIGNED_BYTE 490'
+    get = 'GetTexImage GL_TEXTURE_CUBE_MAP_NEGATIVE_X 1 GL_RGBA GL_UNSIGNED_BYTE'
+    cases = [
+        ('D7 note: another format at level 0', [nx1, nz0, get], [(2, 'D7')]),
+        ('D7 note: none before the level-0 image', [nx1, get, nz0], []),
+        ('D7 note: none when level 0 fits', [nx1, nz0.replace('GL_RGBA 4', 'GL_ALPHA 4'), get], []),
+        ('D7 note: another size at level 0', [nx1, nz0.replace('GL_RGBA 4 4', 'GL_ALPHA 8 8'),
+                                              get], [(2, 'D7')]),
+        ('D7 note: none after the image is specified again', [nx1, nz0, nx1, get], []),
+        ('D7 note: none for another object', [nx1, nz0, 'BindTexture GL_TEXTURE_CUBE_MAP 4', get],
+         []),
+        ('D7 note: none after the object is deleted',
+         ['BindTexture GL_TEXTURE_CUBE_MAP 3', nx1, nz0, 'DeleteTextures 3',
+          'BindTexture GL_TEXTURE_CUBE_MAP 3', get], []),
+        ('D7 note: a level-0 image compiled, not executed', [nx1, 'NewList 1 GL_COMPILE', nz0,
+                                                            'EndList', get], []),
+        ('D7 note: the query inside a GL_COMPILE list', [nx1, nz0, 'NewList 1 GL_COMPILE', get],
+         [(3, 'D7')]),
+    ]
+    texts = ['# seed: %d\n%s' % (i, '\n'.join(c[1])) for i, c in enumerate(cases)]
+    got = runner.replay('raw', texts, ['--notes', '--no-image'])[0]
+    for i, (name, _, want) in enumerate(cases):
+        s = got.get(i)
+        check(name, None if s is None else [n for n in s.notes if n[1] == 'D7'], want)
+
+
 CUBE = ['BindTexture GL_TEXTURE_CUBE_MAP 1'] + [
     'TexImage2D GL_TEXTURE_CUBE_MAP_%s 0 GL_RGBA 8 8 0 GL_RGBA GL_UNSIGNED_BYTE %d' % (f, 11 * k)
     for k, f in enumerate(('POSITIVE_X', 'NEGATIVE_X', 'POSITIVE_Y', 'NEGATIVE_Y', 'POSITIVE_Z',
@@ -145,10 +245,55 @@ def test_profile_shrink(runner):
           [True] * len(kept))
 
 
+def test_results_merge():
+    """A long run goes in chunks (scripts/difftest --chunk): each chunk's results.tsv holds its
+    counts and every divergent sequence; `report` adds them up, every seed kept."""
+    import contextlib
+    import io
+    import tempfile
+    a = (5, 'backend', 'image', '1 differ (max 9/255)\twith a tab', 'image:pixels')
+    b = (7, 'host-deviation:D5', 12, 'EndList: raw "e=INVALID_OPERATION", other "e=0"',
+         'EndList e=INVALID_OPERATION/e=0')
+    c = (13, 'backend', 'image', '2 differ', 'image:pixels')
+    with tempfile.TemporaryDirectory() as d:
+        one, two = os.path.join(d, 'one.tsv'), os.path.join(d, 'two.tsv')
+        dt.write_results(one, {'ok': 3, 'backend': 1, 'host-deviation:D5': 1}, [a, b], 2.0)
+        dt.write_results(two, {'ok': 4, 'backend': 1}, [c], 3.0)
+        got = dt.read_results(one)
+        check('results.tsv keeps the counts', got[0], {'ok': 3, 'backend': 1, 'host-deviation:D5': 1})
+        check('results.tsv keeps every divergence (op index as a number, tabs flattened)', got[1],
+              [(5, 'backend', 'image', '1 differ (max 9/255) with a tab', 'image:pixels'), b])
+        open(os.path.join(d, 'cut.tsv'), 'w').write('5\tbackend\timage\t...\n')
+        check('a results.tsv without its counts line is not a finished run',
+              dt.read_results(os.path.join(d, 'cut.tsv')), None)
+
+        class A:
+            files, backend, seeds_max = [one, two], 'clip', 0
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            rc = dt.cmd_report(A)
+        text = out.getvalue()
+        check('report adds the chunks up', text.split(':')[0], '10 sequences in 5.0 s (500.0 ms each, raw and clip side by side)')
+        check('report lists every seed of a kind across chunks', 'seeds: 5 13' in text, True)
+        check('report fails on the layer\'s divergences', (rc, text.splitlines()[-1]),
+              (1, 'FAIL: 2 diverging sequences'))
+        A.files = [one, os.path.join(d, 'missing')]
+        with contextlib.redirect_stdout(io.StringIO()) as out:
+            rc = dt.cmd_report(A)
+        check('report says which run is missing', ('incomplete: no finished run in %s' %
+                                                   A.files[1]) in out.getvalue(), True)
+
+
 def main():
     test_d6()
+    test_results_merge()
+    test_d5_bad_in_begin()
+    test_d7()
+    test_d8()
+    test_d9()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
+        test_d7_notes(runner)
         test_profile_check(runner)
         test_profile_shrink(runner)
     print('%d checks failed' % len(failures) if failures else 'PASS')
