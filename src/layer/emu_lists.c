@@ -63,6 +63,7 @@ struct cs_geom_share {
     struct cs_share *share;
     int refs;
     struct cs_map lists;           /* name → struct entry */
+    GLuint max_name;               /* the highest name ever given a list (GenLists) */
     struct cs_geom_share *next;
 };
 
@@ -661,6 +662,13 @@ static void GLAPIENTRY h_glNewList(GLuint list, GLenum mode)
     seg_open(c, r);
 }
 
+static void put_entry(struct cs_geom *g, GLuint name, struct entry *e)
+{
+    cs_map_put(&g->lists->lists, name, e);
+    if (name > g->lists->max_name)
+        g->lists->max_name = name;
+}
+
 static void GLAPIENTRY h_glEndList(void)
 {
     HOOK_CTX;
@@ -678,7 +686,7 @@ static void GLAPIENTRY h_glEndList(void)
     pthread_mutex_lock(&c->share->lock);
     struct entry *e = cs_map_get(&g->lists->lists, r->name);
     if (!e && (e = calloc(1, sizeof *e)))
-        cs_map_put(&g->lists->lists, r->name, e);
+        put_entry(g, r->name, e);
     if (e) {
         old = e->body;
         e->body = r->body;
@@ -769,7 +777,13 @@ static GLuint GLAPIENTRY h_glGenLists(GLsizei range)
     if (range == 0)
         return 0;
     pthread_mutex_lock(&c->share->lock);
-    GLuint first = 1;
+    /* Which unused names is the GL's choice.  Mesa takes those after the highest name it has
+     * held, while there are enough, and so does the layer: a program then sees the names the
+     * host would give (seed 19962: IsList of a name GenLists gave natively), and a program
+     * generating many lists costs no search. */
+    GLuint first = 1, top = g->lists->max_name;
+    if ((GLuint)range - 1 < UINT32_MAX - top && name_free(g, top + 1, range))
+        first = top + 1;
     while (first && (GLuint)range - 1 <= UINT32_MAX - first && !name_free(g, first, range))
         first++;
     bool ok = first && (GLuint)range - 1 <= UINT32_MAX - first;
@@ -779,7 +793,7 @@ static GLuint GLAPIENTRY h_glGenLists(GLsizei range)
             ok = false;
             break;
         }
-        cs_map_put(&g->lists->lists, first + (GLuint)i, e);
+        put_entry(g, first + (GLuint)i, e);
     }
     pthread_mutex_unlock(&c->share->lock);
     return ok ? first : 0;
