@@ -29,8 +29,9 @@ image are compared.  The rules (README.md says why):
   D5 Mesa's spurious INVALID_OPERATION in a COMPILE_AND_EXECUTE list, D6 the value Mesa's
   GetTexLevelParameterfv writes when it fails, D7 a face level's texels Mesa lost when the
   object's level 0 was specified, D8 the stale colour after a list with a colour array and then
-  per-vertex colours, D9 the stale current values after glCallLists of a list ending in a
-  draw and a command, right after an array draw (all five found by this tester, README) —
+  per-vertex colours, D9 a current value set before a glPopAttrib(CURRENT_BIT) that Mesa still
+  draws with, D10 the stale current values after glCallLists of a list ending in a draw and a
+  command, right after an array draw (all six found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
@@ -282,7 +283,7 @@ def colours_after_colour_array(ops):
 
 
 def list_leaves_attrs(body):
-    """D9: the attributes (draw_format keys but V) whose last draw in a list is followed, later
+    """D10: the attributes (draw_format keys but V) whose last draw in a list is followed, later
     in the list, by a compiled command that is not a draw."""
     last, cmd_at = {}, -1
     for i, w in enumerate(body):
@@ -307,21 +308,53 @@ def calllists_names(w, base):
         return []
 
 
+GL_CURRENT_BIT = 0x1
+
+
+def attrib_mask(word):
+    """PushAttrib's mask word as a number (a GL_*_BIT name, GL_ALL_ATTRIB_BITS or 0x...)."""
+    names = {'GL_CURRENT_BIT': GL_CURRENT_BIT, 'GL_ALL_ATTRIB_BITS': 0xFFFFFFFF}
+    if word in names:
+        return names[word]
+    try:
+        return int(word, 0)
+    except ValueError:
+        return 0                          # another named group: not the current values
+
+
+def pops_current(ops, stack):
+    """D9 (README): do these executed ops pop a frame pushed with CURRENT_BIT?  stack holds the
+    masks pushed so far (updated)."""
+    hit = False
+    for w in ops:
+        if w[0] == 'PushAttrib' and len(w) > 1:
+            stack.append(attrib_mask(w[1]))
+        elif w[0] == 'PopAttrib' and stack:
+            hit |= bool(stack.pop() & GL_CURRENT_BIT)
+    return hit
+
+
 def triggers(native):
     """Op index of the first occurrence of each documented Mesa deviation in the native run."""
     t = {}
     compiling, mode, last_fmt = False, '', None
     lists, body, name = {}, [], None
-    base, stale = 0, set()        # D9: the arrays of the last array draw executed
+    base, stale = 0, set()        # D10: the arrays of the last array draw executed
+    stack = []
     for k, op, res in native.ops:
         w = op.split()
         ok = res.startswith('e=0')
-        if not (compiling and mode == 'GL_COMPILE'):
+        executed = not (compiling and mode == 'GL_COMPILE')
+        if w[0] in ('PushAttrib', 'PopAttrib') and ok and executed and pops_current([w], stack):
+            t.setdefault('D9', k)
+        if w[0] == 'CallList' and len(w) > 1 and pops_current(lists.get(w[1], []), stack):
+            t.setdefault('D9', k)
+        if executed:
             if w[0] == 'ListBase' and len(w) > 1 and not compiling:
                 base = int(w[1]) if w[1].isdigit() else base
             if w[0] == 'CallLists' and not compiling and any(
                     stale & list_leaves_attrs(lists.get(n, [])) for n in calllists_names(w, base)):
-                t.setdefault('D9', k)
+                t.setdefault('D10', k)
             fmt = draw_format(w)
             if fmt is not None or w[0] in ('CallList', 'CallLists'):
                 stale = {a for a in fmt if a != 'V'} if fmt and restores_current(w) and \

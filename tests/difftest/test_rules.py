@@ -110,23 +110,44 @@ def test_d8():
 
 
 def test_d9():
-    """D9: glCallLists, right after an array draw, of a list whose last draw sending one of the
+    """D9: a PopAttrib of a frame pushed with CURRENT_BIT (or every bit), executed or in a list
+    called; not a frame of other bits, not a pop compiled only."""
+    def at(*ops):
+        return dt.triggers(seq(*ops)).get('D9')
+    check('D9 fires at the pop of a CURRENT_BIT frame',
+          at('PushAttrib GL_CURRENT_BIT | e=0', 'TexCoord4f 1 0 0 1 | e=0', 'PopAttrib | e=0'), 2)
+    check('D9 fires for GL_ALL_ATTRIB_BITS', at('PushAttrib GL_ALL_ATTRIB_BITS | e=0',
+                                                'PopAttrib | e=0'), 1)
+    check('D9 needs the current bit', at('PushAttrib GL_TEXTURE_BIT | e=0', 'PopAttrib | e=0',
+                                         'PushAttrib 0x42000 | e=0', 'PopAttrib | e=0'), None)
+    check('D9 pops in order: the inner frame is the texture one',
+          at('PushAttrib GL_CURRENT_BIT | e=0', 'PushAttrib GL_TEXTURE_BIT | e=0',
+             'PopAttrib | e=0'), None)
+    check('D9 ignores a pop compiled, fires where the list is called',
+          at('PushAttrib GL_CURRENT_BIT | e=0', 'NewList 2 GL_COMPILE | e=0', 'PopAttrib | e=0',
+             'EndList | e=0', 'CallList 2 | e=0'), 4)
+    check('D9 needs a successful pop', at('PushAttrib GL_CURRENT_BIT | e=0',
+                                          'PopAttrib | e=INVALID_OPERATION'), None)
+
+
+def test_d10():
+    """D10: glCallLists, right after an array draw, of a list whose last draw sending one of the
     array's attributes is followed by a compiled command; not glCallList, not after another
     draw, not when the list ends with that draw."""
     body = ['NewList 4 GL_COMPILE | e=0', 'Sphere 0 0 0 0.5 6 5 NT | e=0',
             'Enable GL_TEXTURE_2D | e=0', 'EndList | e=0',
             'Arrays DrawArrays GL_TRIANGLE_STRIP 6 VNT 7 | e=0', 'CallLists GL_UNSIGNED_INT 1 4 | e=0']
-    check('D9 fires at the CallLists', dt.triggers(seq(*body)).get('D9'), 5)
+    check('D10 fires at the CallLists', dt.triggers(seq(*body)).get('D10'), 5)
     single = body[:5] + ['CallList 4 | e=0']
-    check('D9 needs CallLists', dt.triggers(seq(*single)).get('D9'), None)
+    check('D10 needs CallLists', dt.triggers(seq(*single)).get('D10'), None)
     between = body[:5] + ['Rect 0 0 1 1 | e=0', body[5]]
-    check('D9 needs the array draw last', dt.triggers(seq(*between)).get('D9'), None)
+    check('D10 needs the array draw last', dt.triggers(seq(*between)).get('D10'), None)
     ends = [body[0], body[2], body[1]] + body[3:]
-    check('D9 needs a command after the draw', dt.triggers(seq(*ends)).get('D9'), None)
+    check('D10 needs a command after the draw', dt.triggers(seq(*ends)).get('D10'), None)
     other = body[:4] + ['Arrays DrawArrays GL_TRIANGLE_STRIP 6 VC 7 | e=0', body[5]]
-    check('D9 needs an attribute the list sends', dt.triggers(seq(*other)).get('D9'), None)
+    check('D10 needs an attribute the list sends', dt.triggers(seq(*other)).get('D10'), None)
     based = body[:5] + ['ListBase 2 | e=0', 'CallLists GL_UNSIGNED_BYTE 1 2 | e=0']
-    check('D9 adds ListBase', dt.triggers(seq(*based)).get('D9'), 6)
+    check('D10 adds ListBase', dt.triggers(seq(*based)).get('D10'), 6)
 
 
 def test_d7_notes(runner):
@@ -290,6 +311,7 @@ def main():
     test_d7()
     test_d8()
     test_d9()
+    test_d10()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
         test_d7_notes(runner)
