@@ -31,7 +31,8 @@ image are compared.  The rules (README.md says why):
   object's level 0 was specified, D8 the stale colour after a list with a colour array and then
   per-vertex colours, D9 a current value set before a glPopAttrib(CURRENT_BIT) that Mesa still
   draws with, D10 the stale current values after glCallLists of a list ending in a draw and a
-  command, right after an array draw (all six found by this tester, README) —
+  command, right after an array draw, D11 a current value queried in a COMPILE_AND_EXECUTE list
+  after a draw in it (all seven found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
@@ -441,6 +442,28 @@ def d7(native, where, raw_item, other_item):
     return b1 == b2 and b1.startswith('e=0 bytes=')
 
 
+def d11(seq, where):
+    """D11 (README, found by this tester): a query of a current value (GL_CURRENT_...) while a
+    list is compiled with COMPILE_AND_EXECUTE, after a draw compiled into it: "commands are
+    executed as they are compiled" (GL 1.3 5.4), so the value is the draw's last one; Mesa
+    draws the list's primitives late and reports the value from before them."""
+    compiling, mode, drew = False, '', False
+    for k, op, res in seq.ops:
+        w = op.split()
+        if k == where:
+            return (compiling and mode == 'GL_COMPILE_AND_EXECUTE' and drew and
+                    w[0] in ('GetFloatv', 'GetIntegerv', 'GetDoublev', 'GetBooleanv') and
+                    len(w) > 1 and w[1].startswith('GL_CURRENT_'))
+        ok = res.startswith('e=0')
+        if w[0] == 'NewList' and ok:
+            compiling, mode, drew = True, w[2] if len(w) > 2 else '', False
+        elif w[0] == 'EndList' and ok:
+            compiling = False
+        elif compiling and draw_format(w) is not None:
+            drew = True
+    return False
+
+
 def classify(where, raw, other, native, masks=None, b_is_native=False):
     """'ok', 'host-deviation:Dn', 'backend', 'layer', 'three-way', 'native' or 'crash'.
     masks = (raw, other, native) mask images, for an image item.  When B is the native backend
@@ -465,6 +488,8 @@ def classify(where, raw, other, native, masks=None, b_is_native=False):
         return 'host-deviation:D6'
     if where != 'image' and d7(native, where, r_item, o_item) and (n_eq_r or b_is_native):
         return 'host-deviation:D7'       # native passes Mesa's lost texels through
+    if where != 'image' and d11(raw, where) and (n_eq_r or b_is_native):
+        return 'host-deviation:D11'      # native passes Mesa's late list draws through
     found = triggers(native)
     at = len(raw.ops) if where == 'image' else where
     if found.get('D5', at + 1) <= at:

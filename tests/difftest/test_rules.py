@@ -150,6 +150,22 @@ def test_d10():
     check('D10 adds ListBase', dt.triggers(seq(*based)).get('D10'), 6)
 
 
+def test_d11():
+    """D11: a current value queried in a COMPILE_AND_EXECUTE list after a draw compiled in it,
+    where native agrees with the raw host (Mesa draws the list late)."""
+    q = 'GetFloatv GL_CURRENT_TEXTURE_COORDS'
+    draw = 'Prim GL_QUADS T3f+V3f 4 0 0 1 0 0 0 1 0 0 1 0 1 0 0 1 0 1 0 0 1 0 1 0 1 | e=0'
+    def cls(mode='GL_COMPILE_AND_EXECUTE', body=(draw,), query=q):
+        lines = ['NewList 1 %s | e=0' % mode] + list(body)
+        raw = seq(*lines, query + ' | e=0 v=0.31,-0.47,0.83,1')
+        spec = seq(*lines, query + ' | e=0 v=0,1,0,1')
+        return classified(raw, spec, raw)
+    check('D11: the value from before the list\'s draw', cls(), 'host-deviation:D11')
+    check('D11 needs COMPILE_AND_EXECUTE', cls(mode='GL_COMPILE'), 'backend')
+    check('D11 needs a draw compiled before the query', cls(body=()), 'backend')
+    check('D11 is a current value only', cls(query='GetFloatv GL_MODELVIEW_MATRIX'), 'backend')
+
+
 def test_d7_notes(runner):
     """dt_judge.c: where the program notes D7 (a level-0 image that does not fit the object's
     images of levels >= 1), run on the raw host."""
@@ -311,6 +327,7 @@ def main():
     test_d7()
     test_d8()
     test_d9()
+    test_d11()
     test_d10()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
