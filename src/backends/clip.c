@@ -415,7 +415,7 @@ static void emit_plain(struct emit *e, const struct clip_run *r, GLenum mode, un
         struct clip_run *k = (struct clip_run *)r;        /* the cache's own, see clip_cache_find */
         if (!k->packed)
             k->packed = calloc(1, sizeof *k->packed);
-        if (k->packed && (k->packed->valid && k->packed->attrs == attrs ? true :
+        if (k->packed && ((k->packed->buf && k->packed->attrs == attrs) ||
                           clip_emit_pack(e->c, k->packed, r->v, r->n, attrs))) {
             clip_emit_packed(e->c, &e->x->emitter, mode, k->packed, r->n, first, r->count, nprim);
             return;

@@ -213,7 +213,6 @@ bool clip_emit_pack(struct cs_context *c, struct clip_packed *p, const struct cs
     p->buf = buf;
     p->edges = eb;
     p->attrs = attrs;
-    p->valid = true;
     return true;
 }
 

@@ -31,10 +31,9 @@ void clip_emit_multi(struct cs_context *c, struct clip_emitter *e, GLenum mode,
 
 /** A run's vertices packed once for emission (a cache entry's runs, drawn frame after frame). */
 struct clip_packed {
-    float *buf;
+    float *buf;                    /* NULL: not packed yet */
     GLboolean *edges;              /* when attrs has CS_ATTR_EDGE */
     unsigned attrs;
-    bool valid;
 };
 
 /** Pack n vertices for attrs into p (replacing what it held); false when out of memory. */

@@ -403,7 +403,7 @@ static void GLAPIENTRY tm_glMatrixMode(GLenum mode)
 
 /* Mesa 22.3 (llvmpipe and softpipe): after glPopAttrib has restored the current values
  * (CURRENT_BIT), the next draw can still use one set before the pop — a glTexCoord after a
- * texture upload inside the pushed frame (tests/FINDINGS.md, seed 4553) — though glGet reports
+ * texture upload inside the pushed frame (tests/difftest rule D9, seed 4553) — though glGet reports
  * the restored one.  GL 1.3 6.1.14: PopAttrib restores "the values of the state variables";
  * setting the reported values again makes the host draw with them.  Not while compiling (the
  * calls would go into the list) nor inside Begin/End (PopAttrib is an error there). */
