@@ -960,20 +960,27 @@ def cmd_replay(a):
         if b == 'fault':
             a.fault = meta.get('fault', a.fault)
         judge = Judge(runner, b)
+        expect = meta.get('expect', 'ok')
+        # A file may hold several sequences separated by '---' lines: each is judged on its own
+        # (one run each, so their '# seed:' lines cannot collide), and every one must pass.
+        parts = [t for t in re.split(r'^---[ \t]*$', text, flags=re.M) if op_lines(t)]
         try:
-            raw = next(iter(runner.replay('raw', [text])[0].values()), Seq(0))
-            oth = next(iter(runner.replay(b, [text])[0].values()), Seq(0))
-            cls, where, desc = judge.judge(raw, oth, ('text', text))
+            verdicts = []
+            for k, part in enumerate(parts):
+                raw = next(iter(runner.replay('raw', [part])[0].values()), Seq(0))
+                oth = next(iter(runner.replay(b, [part])[0].values()), Seq(0))
+                verdicts.append((k,) + judge.judge(raw, oth, ('text', part)))
         except BackendMissing as e:
             print('skip %s: %s' % (os.path.basename(path), e))
             skipped += 1
             continue
-        expect = meta.get('expect', 'ok')
-        good = cls == expect or (expect == 'ok' and cls.startswith('host-deviation'))
-        print('%s %s [%s]: %s%s (expect %s)%s' % (
-            'ok  ' if good else 'FAIL', os.path.basename(path), b, cls,
-            '' if where is None else ' at %s' % where, expect, '' if good else ': ' + desc[:300]))
-        failed += not good
+        for k, cls, where, desc in verdicts:
+            good = cls == expect or (expect == 'ok' and cls.startswith('host-deviation'))
+            print('%s %s%s [%s]: %s%s (expect %s)%s' % (
+                'ok  ' if good else 'FAIL', os.path.basename(path),
+                ' part %d' % (k + 1) if len(parts) > 1 else '', b, cls,
+                '' if where is None else ' at %s' % where, expect, '' if good else ': ' + desc[:300]))
+            failed += not good
     if failed:
         return 1
     return SKIP if skipped == len(a.files) else 0
