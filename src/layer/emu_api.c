@@ -654,6 +654,18 @@ static void rebind_deleted_cubes(struct cs_context *c)
         emu_cube_params_retarget(c, saved, t);
         cs_state_bind_unit_to(&f->unit[u], CS_TARGET_CUBE, t);
     }
+    unsigned nhi;                         /* and beyond the shadow's units */
+    struct cs_texture **hi = emu_cube_params_hi(c, &nhi);
+    for (unsigned i = 0; i < nhi; i++) {
+        struct cs_texture *saved = hi[i];
+        if (!saved || !saved->name || saved->named)
+            continue;
+        struct cs_texture *t = rebound_cube(c, saved->name, emu(c)->cube_hi[i]);
+        emu_cube_params_retarget(c, saved, t);
+        cs_texture_ref(t);
+        cs_texture_unref(saved);
+        hi[i] = t;
+    }
     pthread_mutex_unlock(&c->share->lock);
 }
 

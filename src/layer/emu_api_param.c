@@ -198,9 +198,49 @@ struct saved_cube {
     bool fresh;                       /* no face textures at the push: the initial state */
 };
 struct emu_param_frame {
+    struct cs_texture **hi;           /* cube bindings of units CS_MAX_UNITS.. (refs held) */
+    unsigned nhi;
     size_t n;
     struct saved_cube cube[];
 };
+
+static void frame_free(struct emu_param_frame *f)
+{
+    for (unsigned i = 0; f && i < f->nhi; i++)
+        cs_texture_unref(f->hi[i]);
+    if (f)
+        free(f->hi);
+    free(f);
+}
+
+/* Units beyond the shadow's keep their cube bindings in the layer (cube_hi); Mesa's stack
+ * saves every unit's bindings, so the frame saves those (seed 56539: a cube bound through unit
+ * 40 after the push stayed bound after the pop, and a TexSubImage2D of the default cube's
+ * empty face succeeded). */
+static bool push_hi_bindings(struct cs_emu_context *e, struct emu_param_frame *f)
+{
+    unsigned nhi = e->cube_hi && e->max_units > CS_MAX_UNITS ? e->max_units - CS_MAX_UNITS : 0;
+    if (!nhi)
+        return true;
+    if (!(f->hi = calloc(nhi, sizeof *f->hi)))
+        return false;
+    f->nhi = nhi;
+    for (unsigned i = 0; i < nhi; i++)
+        cs_texture_ref(f->hi[i] = e->cube_hi[i]);
+    return true;
+}
+
+static void pop_hi_bindings(struct cs_context *c, struct emu_param_frame *f)
+{
+    struct cs_emu_context *e = emu(c);
+    for (unsigned i = 0; e->cube_hi && i < f->nhi; i++) {
+        struct cs_texture *t = f->hi[i];  /* rebind_deleted_cubes replaced the deleted ones */
+        cs_texture_unref(e->cube_hi[i]);
+        e->cube_hi[i] = t;                /* the frame's reference passes to the binding */
+        f->hi[i] = NULL;
+    }
+    c->st.serial++;
+}
 
 /* Enum and integer values go back as integers (exact), the others as floats. */
 static bool float_param(GLenum pname)
@@ -309,13 +349,15 @@ void emu_cube_params_push(struct cs_context *c, GLbitfield mask)
     if (d < 0 || d >= CS_MAX_ATTRIB_DEPTH)
         return;
     struct cs_emu_context *e = emu(c);
-    free(e->param_frame[d]);
+    frame_free(e->param_frame[d]);
     e->param_frame[d] = NULL;
     if (!(mask & GL_TEXTURE_BIT))
         return;
     unsigned nunits = c->st.nunits < CS_MAX_UNITS ? c->st.nunits : CS_MAX_UNITS;
-    struct emu_param_frame *f = calloc(1, sizeof *f + nunits * sizeof f->cube[0]);
-    if (!f) {
+    unsigned nhi = e->cube_hi && e->max_units > CS_MAX_UNITS ? e->max_units - CS_MAX_UNITS : 0;
+    struct emu_param_frame *f = calloc(1, sizeof *f + (nunits + nhi) * sizeof f->cube[0]);
+    if (!f || !push_hi_bindings(e, f)) {
+        frame_free(f);
         emu_oom(c, "glPushAttrib");
         return;
     }
@@ -323,8 +365,8 @@ void emu_cube_params_push(struct cs_context *c, GLbitfield mask)
      * still drawn as one, and a layer binding the faces to read them would end that (its quads
      * are split by another rule then: seed 1971).  The parameters come from the layer's copy. */
     pthread_mutex_lock(&c->share->lock);
-    for (unsigned u = 0; u < nunits; u++) {
-        struct cs_texture *t = c->st.unit[u].bound[CS_TARGET_CUBE];
+    for (unsigned u = 0; u < nunits + f->nhi; u++) {
+        struct cs_texture *t = u < nunits ? c->st.unit[u].bound[CS_TARGET_CUBE] : f->hi[u - nunits];
         bool seen = !t;
         for (size_t i = 0; i < f->n && !seen; i++)
             seen = f->cube[i].t == t;
@@ -355,6 +397,7 @@ void emu_cube_params_pop(struct cs_context *c)
         return;
     struct emu_param_frame *f = emu(c)->param_frame[d];
     emu(c)->param_frame[d] = NULL;
+    pop_hi_bindings(c, f);
     pthread_mutex_lock(&c->share->lock);
     for (size_t i = 0; i < f->n; i++) {
         struct saved_cube *s = &f->cube[i];
@@ -374,7 +417,15 @@ void emu_cube_params_pop(struct cs_context *c)
         emu_cube_changed(c, s->t);
     }
     pthread_mutex_unlock(&c->share->lock);
-    free(f);
+    frame_free(f);
+}
+
+struct cs_texture **emu_cube_params_hi(struct cs_context *c, unsigned *n)
+{
+    int d = c->st.attrib_depth - 1;
+    struct emu_param_frame *f = d >= 0 && d < CS_MAX_ATTRIB_DEPTH ? emu(c)->param_frame[d] : NULL;
+    *n = f ? f->nhi : 0;
+    return f ? f->hi : NULL;
 }
 
 void emu_cube_params_retarget(struct cs_context *c, const struct cs_texture *from,
@@ -390,7 +441,7 @@ void emu_cube_params_retarget(struct cs_context *c, const struct cs_texture *fro
 void emu_cube_params_free(struct cs_context *c)
 {
     for (int d = 0; d < CS_MAX_ATTRIB_DEPTH; d++) {
-        free(emu(c)->param_frame[d]);
+        frame_free(emu(c)->param_frame[d]);
         emu(c)->param_frame[d] = NULL;
     }
 }

@@ -349,9 +349,11 @@ void cs_state_fini(struct cs_state *st)
 {
     for (unsigned u = 0; u < CS_MAX_UNITS; u++)
         unit_release(&st->unit[u]);
-    for (int d = 0; d < st->attrib_depth; d++)
+    for (int d = 0; d < st->attrib_depth; d++) {
         for (unsigned u = 0; u < CS_MAX_UNITS; u++)
             unit_release(&st->attrib[d].unit[u]);
+        free(st->attrib[d].hi_bound);
+    }
     free(st->attrib);
     for (int t = 0; t < CS_TARGET_COUNT; t++)
         cs_texture_unref(st->defaults[t]);
@@ -464,6 +466,12 @@ bool cs_state_push_attrib(struct cs_state *st, GLbitfield mask)
     f->active_unit = st->active_unit;
     for (unsigned u = 0; u < CS_MAX_UNITS; u++)
         unit_copy(&f->unit[u], &st->unit[u]);
+    /* Bindings of the units beyond the shadow's (names) are pushed too: Mesa saves every
+     * unit's (seed 56539: a cube bound through unit 40 stayed bound after the pop). */
+    free(f->hi_bound);
+    f->hi_bound = NULL;
+    if (st->hi_used && (f->hi_bound = malloc(sizeof st->hi_bound)))
+        memcpy(f->hi_bound, st->hi_bound, sizeof st->hi_bound);
     return true;
 }
 
@@ -489,8 +497,15 @@ bool cs_state_pop_attrib(struct cs_state *st)
         }
         unit_release(&f->unit[n]);
     }
-    if (tex)
+    if (tex) {
         st->active_unit = f->active_unit;
+        if (f->hi_bound)
+            memcpy(st->hi_bound, f->hi_bound, sizeof st->hi_bound);
+        else if (st->hi_used)
+            memset(st->hi_bound, 0, sizeof st->hi_bound);
+    }
+    free(f->hi_bound);
+    f->hi_bound = NULL;
     st->cube_units = 0;
     for (unsigned n = 0; n < CS_MAX_UNITS; n++)
         if (st->unit[n].enabled & CS_BIT(CS_TARGET_CUBE))

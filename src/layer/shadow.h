@@ -110,6 +110,7 @@ struct cs_attrib_frame {
     GLbitfield mask;
     unsigned active_unit;
     struct cs_unit unit[CS_MAX_UNITS];
+    GLuint (*hi_bound)[CS_TARGET_COUNT];  /* the state's hi_bound at the push (NULL: all 0) */
 };
 
 struct cs_state {
@@ -118,6 +119,7 @@ struct cs_state {
     struct cs_unit unit[CS_MAX_UNITS];
     struct cs_texture *defaults[CS_TARGET_COUNT];     /* texture object 0, per context */
     GLuint hi_bound[CS_MAX_HI_UNITS][CS_TARGET_COUNT];  /* units CS_MAX_UNITS..: names (0: default) */
+    bool hi_used;                     /* a hi_bound entry was ever set */
     struct cs_attrib_frame *attrib;   /* CS_MAX_ATTRIB_DEPTH frames, allocated on first push */
     int attrib_depth;
     struct cs_list *compiling;        /* the list being recorded, or NULL */

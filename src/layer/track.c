@@ -90,7 +90,7 @@ static void exec_bind(struct cs_context *c, const struct cs_op *op)
     if ((!tex || tex->target == t) && active_unit(c))
         cs_state_bind(&c->st, (enum cs_target)t, tex);
     else if (!tex || tex->target == t)
-        c->st.hi_bound[hi][t] = tex ? op->b : 0;
+        c->st.hi_bound[hi][t] = tex ? op->b : 0, c->st.hi_used = true;
     pthread_mutex_unlock(&c->share->lock);
 }
 
