@@ -407,8 +407,13 @@ static void rec_item(struct cs_context *c, struct cs_geom *g, struct item *it)
     struct cs_geom_rec *r = g->rec;
     rec_flush(c, g);
     bool ok = body_push(r->body, it);
-    if (ok && r->mode == GL_COMPILE_AND_EXECUTE)
-        exec_item(c, g, &r->body->items[r->body->n - 1]);
+    if (ok && r->mode == GL_COMPILE_AND_EXECUTE) {
+        /* Executed from a copy: what it runs can append to the body being recorded (a called
+         * list's TexImage2D closes a host segment), which moves the items (seed 66877: a
+         * glCallLists read its names from the freed array). What the copy points to stays. */
+        struct item now = r->body->items[r->body->n - 1];
+        exec_item(c, g, &now);
+    }
     else if (!ok && it->op)
         free(it->op);
     seg_open(c, r);
