@@ -186,7 +186,7 @@ test('install', py,
 test('asan-ubsan', py,
   args : [files('drivers/asan_test.py'), '--source', meson.project_source_root(),
           '--workdir', meson.current_build_dir() / 'asan-work'],
-  suite : ['functional', 'slow'], timeout : 300, is_parallel : false)
+  suite : ['functional', 'slow'], timeout : 600, is_parallel : false)
 
 # ---- the call-overhead benchmark's workload (run by scripts/bench-overhead; not a test) ---
 executable('cst-bench-calls', 'bench/bench_calls.c', dependencies : [osmesa_dep],

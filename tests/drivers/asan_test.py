@@ -22,7 +22,8 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cstdriver as d  # noqa: E402
 
-PROGRAMS = ['cst-osmesa', 'cst-egl-linked', 'cst-egl-dlopen', 'cst-threads', 'cst-shared']
+PROGRAMS = ['cst-osmesa', 'cst-egl-linked', 'cst-egl-dlopen', 'cst-threads', 'cst-shared',
+            'cubeshim-difftest']
 RUNS = [
     ('osmesa-linked', 'cst-osmesa', ['--lookup', 'linked'], []),
     ('osmesa-getprocaddress', 'cst-osmesa', ['--lookup', 'gpa'], []),
@@ -71,6 +72,43 @@ def asan_runtime():
     return os.path.realpath(path)
 
 
+def replay_regressions(exe, layer, libasan, src, env):
+    """The differential tester's regressions (tests/difftest/regress/*.seq) through the
+    sanitized layer, each under the backend it names (the fault-injection ones are left to
+    difftest-regressions): a use after free there need not crash a plain build (seed 66877's
+    glCallLists read freed items and crashed only by luck of the allocator).  All files of a
+    backend go to one process; it runs each sequence in a child of its own."""
+    import glob
+    import re
+    by_backend = {}
+    for path in sorted(glob.glob(os.path.join(src, 'tests', 'difftest', 'regress', '*.seq'))):
+        with open(path) as f:
+            text = f.read()
+        m = re.search(r'^# backend: (\w+)', text, re.M)
+        backend = m.group(1) if m else 'clip'
+        if backend != 'fault':
+            by_backend.setdefault(backend, []).append(text)
+    ok = True
+    for backend, texts in sorted(by_backend.items()):
+        renv = dict(env, LD_PRELOAD='%s %s' % (libasan, layer), CUBESHIM_BACKEND=backend,
+                    LP_NUM_THREADS='0')
+        p = subprocess.run([exe, '--exact-filtering', '--replay', '-'], env=renv,
+                           input='\n---\n'.join(texts).encode(), stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE)
+        out, err = p.stdout.decode(errors='replace'), p.stderr.decode(errors='replace')
+        seqs = len(re.findall(r'^S ', out, re.M))
+        bad = re.findall(r'^X .*$', out, re.M)
+        report = re.search(SANITIZER_REPORT, err)
+        good = p.returncode == 0 and not bad and not report and seqs > 0
+        print('%s difftest regressions through %s: %d sequences%s' % (
+            'ok  ' if good else 'FAIL', backend, seqs, '' if good else ' (exit %s)' % p.returncode))
+        if not good:
+            print('\n'.join(bad[:10]))
+            print(err[-6000:])
+            ok = False
+    return ok
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--source', required=True)
@@ -96,6 +134,9 @@ def main():
             if p.returncode:
                 failed.append(name)
                 print(out)
+        if not replay_regressions(files['cubeshim-difftest'], files['libcubeshim.so'], libasan,
+                                  os.path.abspath(a.source), env):
+            failed.append('difftest-regressions')
     finally:
         if not a.keep:
             shutil.rmtree(tmp, ignore_errors=True)
