@@ -431,13 +431,19 @@ static void to_clip(const struct clip_window *w, const float obj[4], double c[4]
                w->mvp[12 + r] * obj[3];
 }
 
+/* Window position of clip coordinates, in grid units (not rounded). */
+static void clip_to_grid(const struct clip_window *w, const double c[4], double out[2])
+{
+    out[0] = ((c[0] / c[3] + 1) * 0.5 * w->viewport[2] + w->viewport[0]) * w->snap;
+    out[1] = ((c[1] / c[3] + 1) * 0.5 * w->viewport[3] + w->viewport[1]) * w->snap;
+}
+
 /* Window position of clip coordinates, rounded to the host's grid. */
 static void clip_to_window(const struct clip_window *w, const double c[4], double out[2])
 {
-    double x = (c[0] / c[3] + 1) * 0.5 * w->viewport[2] + w->viewport[0];
-    double y = (c[1] / c[3] + 1) * 0.5 * w->viewport[3] + w->viewport[1];
-    out[0] = nearbyint(x * w->snap) / w->snap;
-    out[1] = nearbyint(y * w->snap) / w->snap;
+    clip_to_grid(w, c, out);
+    out[0] = nearbyint(out[0]) / w->snap;
+    out[1] = nearbyint(out[1]) / w->snap;
 }
 
 /* Window position of an object-space point, rounded to the host's grid; false when the point
@@ -510,6 +516,13 @@ static bool sliver_holds_centre(const double a[2], const double b[2], const doub
     double fx = q2[0] - q1[0], fy = q2[1] - q1[1];
     if (fx == 0 && fy == 0)
         return false;
+    /* q1-q2 on the line a-b itself (grid points exactly on it): the host's edge function of
+     * the part is a positive multiple of the line's, so every centre, one on the line too,
+     * gets the same side and the same tie (seed 1136: a centre exactly on a strip's shared
+     * edge, which only a point exactly on the line leaves as the host covers it). */
+    if (side(a, b, q1[0], q1[1], snap) == 0 && side(a, b, q2[0], q2[1], snap) == 0 &&
+        (b[0] - a[0]) * fx + (b[1] - a[1]) * fy > 0)
+        return false;
     bool xmajor = fabs(fx) >= fabs(fy);
     int major = xmajor ? 0 : 1;
     double lo = fmin(q1[major], q2[major]), hi = fmax(q1[major], q2[major]);
@@ -562,13 +575,102 @@ static bool edge_window(const struct clip_window *w, const float *pa, const floa
     return to_window(w, p, out);
 }
 
+/* The weights l (summing to 1) of the triangle's vertices whose point has window position P:
+ * clip = sum l_i c_i with clip x / w and y / w those of P, two linear equations in l, so l is
+ * the cross product of their rows, scaled to sum 1.  False for a triangle seen edge-on. */
+static bool weights_at(const struct clip_window *w, const float *const pos[3], const double P[2],
+                       double l[3])
+{
+    double X = (P[0] - w->viewport[0]) / (0.5 * w->viewport[2]) - 1;
+    double Y = (P[1] - w->viewport[1]) / (0.5 * w->viewport[3]) - 1, r0[3], r1[3];
+    for (int i = 0; i < 3; i++) {
+        double c[4];
+        to_clip(w, pos[i], c);
+        r0[i] = c[0] - X * c[3];
+        r1[i] = c[1] - Y * c[3];
+    }
+    l[0] = r0[1] * r1[2] - r0[2] * r1[1];
+    l[1] = r0[2] * r1[0] - r0[0] * r1[2];
+    l[2] = r0[0] * r1[1] - r0[1] * r1[0];
+    double sum = l[0] + l[1] + l[2];
+    if (!(fabs(sum) > 0) || !isfinite(sum))
+        return false;
+    for (int i = 0; i < 3; i++)
+        l[i] /= sum;
+    return true;
+}
+
+/* Does the recipe, applied in float as gen_vertex applies it, put the point on window grid
+ * point Q, a quarter of a grid step or less from it before rounding (so that the host, which
+ * computes the position in float, rounds it there too)? */
+static bool recipe_lands_on(const struct clip_window *w, const float *const pos[3],
+                            const struct clip_recipe *r, const double Q[2])
+{
+    float p[4];
+    double c[4], g[2];
+    clip_recipe_apply(r, pos, 4, p);
+    to_clip(w, p, c);
+    if (!(c[3] > 0) || fabs(c[0]) > c[3] || fabs(c[1]) > c[3] || fabs(c[2]) > c[3])
+        return false;
+    clip_to_grid(w, c, g);
+    return fabs(g[0] - Q[0] * w->snap) <= 0.25 && fabs(g[1] - Q[1] * w->snap) <= 0.25;
+}
+
+/* When no place along the edge keeps the slivers clear: a grid point next to the host's line
+ * A-B itself.  The host rasterizes the edge between its ends rounded to the grid, up to half a
+ * grid step off the line the edge's own points follow, so near an end every point of the edge
+ * can round to the same side of A-B (seed 1043: a pixel centre 0.00003 px outside a glRect's
+ * edge, every point rounding 0.002 px outside, the pieces covering the centre).  The point
+ * is reached with weights slightly off the edge (the third vertex's a few 1/256 px over the
+ * triangle's height): its attributes are those the host interpolates there.  Candidates go
+ * row by row (the major axis) out from P0 (the point's place), strictly between prev and N
+ * (the next point's place), nearest the line first; the choice depends on the edge's data
+ * only, so a triangle sharing the edge takes the same grid point.  False: none found. */
+static bool place_off_edge(const struct clip_window *w, const float *const pos[3],
+                           const double A[2], const double B[2], double prev[2],
+                           const double P0[2], const double N[2], int reach,
+                           struct clip_recipe *r)
+{
+    int major = fabs(B[0] - A[0]) >= fabs(B[1] - A[1]) ? 0 : 1, minor = 1 - major;
+    double dir = B[major] > A[major] ? 1 : -1, g = 1 / w->snap;
+    double slope = (B[minor] - A[minor]) / (B[major] - A[major]);
+    for (int j = 0; j <= 2 * reach; j++) {
+        double M = P0[major] + (j & 1 ? 1 : -1) * ((j + 1) / 2) * g;
+        if (!((M - prev[major]) * dir > 0 && (N[major] - M) * dir > 0))
+            continue;
+        double line = (A[minor] + (M - A[major]) * slope) * w->snap, fl = floor(line);
+        double cand[2] = { fl, fl + 1 };
+        if (line - fl > 0.5)
+            cand[0] = fl + 1, cand[1] = fl;
+        for (int c = 0; c < 2 - (line == fl); c++) {
+            double Q[2], l[3];
+            Q[major] = M;
+            Q[minor] = cand[c] * g;
+            if (sliver_holds_centre(A, B, prev, Q, w->snap) ||
+                sliver_holds_centre(A, B, Q, B, w->snap) || !weights_at(w, pos, Q, l))
+                continue;
+            struct clip_recipe t = *r;
+            t.kind = CLIP_V_INNER;
+            memcpy(t.w, l, sizeof t.w);
+            if (!recipe_lands_on(w, pos, &t, Q))
+                continue;
+            *r = t;
+            prev[0] = Q[0];
+            prev[1] = Q[1];
+            return true;
+        }
+    }
+    return false;
+}
+
 /* Points pt[0..n-1] (by u) on the edge pa-pb, moved along it where no sliver holds a pixel
  * centre.  Only the part of the edge inside the view volume is drawn (visible_part): a point
  * outside it is the host's to clip, and the slivers run from where the host cuts the edge
  * (regress/clip-edge-point-zclipped, seed 5070: a vertex beyond the far plane). */
-static void place_on_edge(const struct clip_window *w, const float *pa, const float *pb,
+static void place_on_edge(const struct clip_window *w, const float *const pos[3],
                           struct clip_recipe **pt, size_t n)
 {
+    const float *pa = pos[pt[0]->a], *pb = pos[pt[0]->b];
     double A[2], B[2], lo, hi;
     if (!visible_part(w, pa, pb, &lo, &hi, A, B))
         return;
@@ -596,6 +698,15 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
                 best = u;
                 found = true;
                 break;
+            }
+        }
+        if (!found && edge_window(w, pa, pb, u0, P)) {
+            double N[2] = { B[0], B[1] };   /* the next point's place, or the edge's end */
+            if (k + 1 < n && pt[k + 1]->u < hi)
+                edge_window(w, pa, pb, pt[k + 1]->u, N);
+            if (place_off_edge(w, pos, A, B, prev, P, N, reach, pt[k])) {
+                prev_u = u0;
+                continue;                 /* prev is the point's window position */
             }
         }
         pt[k]->u = best;
@@ -629,6 +740,7 @@ static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, c
             b->used[s->poly[s->piece[p].first + k]] = 1;
     struct clip_recipe *pt[3][3][CLIP_MAX_PLANES];
     size_t n[3][3] = { { 0 } };
+    const float *const pos[3] = { d->v[tri[0]].pos, d->v[tri[1]].pos, d->v[tri[2]].pos };
     for (size_t i = 0; i < s->nv; i++) {
         const struct clip_recipe *r = &s->v[i];
         if (r->kind == CLIP_V_EDGE && b->used[i] && r->a < 3 && r->b < 3 && r->a != r->b &&
@@ -646,7 +758,7 @@ static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, c
                     q[j - 1] = t;
                 }
             if (m)
-                place_on_edge(d->window, d->v[tri[a]].pos, d->v[tri[e]].pos, q, m);
+                place_on_edge(d->window, pos, q, m);
         }
     return true;
 }
