@@ -192,15 +192,31 @@ static void x_subimage(const struct dt_op *op, struct xstate *x)
                     E(op, 7), p ? p : dt_texels(0, 0, 1, 1, 1, GL_RGBA, GL_FLOAT, 0));
 }
 
+/* The seam mask's texels over what a copy wrote: a copy takes the framebuffer, which is not
+ * one value per face, and a face copied from pixels nothing covered has alpha 0, so that its
+ * pixels showed as not covered (seed 1043: a seam pixel on such a face judged "coverage").
+ * A copy that failed leaves this failing too, or rewriting mask texels with mask texels; in
+ * a list it is compiled after the copy and runs after it. */
+static void mask_copied(GLenum target, GLint level, GLint xoff, GLint yoff, GLsizei w, GLsizei h)
+{
+    const void *p = dt_texels(0, target, w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE, 1);
+    if (p)
+        glTexSubImage2D(target, level, xoff, yoff, w, h, GL_RGBA, GL_UNSIGNED_BYTE, p);
+}
+
 static void x_copyimage(const struct dt_op *op, struct xstate *x)
 {
     glCopyTexImage2D(E(op, 0), I(op, 1), E(op, 2), I(op, 3), I(op, 4), I(op, 5), I(op, 6), I(op, 7));
+    if (x->o->mask)
+        mask_copied(E(op, 0), I(op, 1), -I(op, 7), -I(op, 7), I(op, 5), I(op, 6));
 }
 
 static void x_copysub(const struct dt_op *op, struct xstate *x)
 {
     glCopyTexSubImage2D(E(op, 0), I(op, 1), I(op, 2), I(op, 3), I(op, 4), I(op, 5), I(op, 6),
                         I(op, 7));
+    if (x->o->mask)
+        mask_copied(E(op, 0), I(op, 1), I(op, 2), I(op, 3), I(op, 6), I(op, 7));
 }
 
 static void x_texparami(const struct dt_op *op, struct xstate *x)
