@@ -464,6 +464,27 @@ def d11(seq, where):
     return False
 
 
+CUBE_FACES = {'GL_TEXTURE_CUBE_MAP_%s_%s' % (s, a) for s in ('POSITIVE', 'NEGATIVE')
+              for a in 'XYZ'}
+
+
+def bgra_faces(seq):
+    """D12's trigger: a TexImage2D of a cube face from GL_BGRA data that succeeded."""
+    for k, op, res in seq.ops:
+        w = op.split()
+        if (w[0] == 'TexImage2D' and len(w) > 7 and w[1] in CUBE_FACES and w[7] == 'GL_BGRA'
+                and res.startswith('e=0')):
+            return True
+    return False
+
+
+def d12_candidate(judged, raw):
+    """An image divergence native shares with the raw host, in a sequence with D12's trigger:
+    to be run again on the raw host with --bgra-as-rgba (Judge.d12)."""
+    cls, where, _ = judged
+    return cls == 'backend' and where == 'image' and bgra_faces(raw)
+
+
 def classify(where, raw, other, native, masks=None, b_is_native=False):
     """'ok', 'host-deviation:Dn', 'backend', 'layer', 'three-way', 'native' or 'crash'.
     masks = (raw, other, native) mask images, for an image item.  When B is the native backend
@@ -567,7 +588,25 @@ class Judge:
             m = masks[i] + (nmask[i].image,) if i in nmask else None
             out[i] = (classify(where, raws[i], others[i], natives[j], m,
                                self.backend == 'native'), where, desc)
+        self.d12(out, raws, others, masks, sources)
         return out
+
+    def d12(self, out, raws, others, masks, sources):
+        """D12 (README): where the raw host, given each cube face's GL_BGRA image as the same
+        texels in GL_RGBA order, draws what the backend draws (the image rule, with that run's
+        own mask), the divergence was Mesa sampling a BGRA face beside RGBA ones."""
+        cand = [i for i in range(len(out)) if d12_candidate(out[i], raws[i])]
+        if not cand:
+            return
+        src = [sources[i] for i in cand]
+        again, amask = self.both(('raw', src, ['--bgra-as-rgba']),
+                                 ('raw', src, ['--bgra-as-rgba', '--mask']))
+        for j, i in enumerate(cand):
+            if again[j].image is None or amask[j].image is None:
+                continue
+            ok, _ = image_verdict(again[j].image, others[i].image, (amask[j].image, masks[i][1]))
+            if ok is True:
+                out[i] = ('host-deviation:D12',) + out[i][1:]
 
     def judge(self, raw, other, source):
         return self.judge_many([raw], [other], [source])[0]

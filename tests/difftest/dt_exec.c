@@ -163,11 +163,36 @@ const void *dt_texels(long pat, GLenum target, long w, long h, long d, GLenum fm
 
 static void x_bind(const struct dt_op *op, struct xstate *x) { glBindTexture(E(op, 0), U(op, 1)); }
 
+/* --bgra-as-rgba (difftest.py, the D12 rule): a cube face's GL_BGRA GL_UNSIGNED_BYTE image as
+ * the same texels in GL_RGBA order, blue and red bytes exchanged (OpenGL 1.2, 3.6.4: BGRA's
+ * components are B, G, R, A in that order; the image it specifies is the same). */
+static const void *as_rgba(const struct dt_op *op, const void *p, GLenum *fmt)
+{
+    static unsigned char rgba[1 << 18];
+    GLenum t = E(op, 0);
+    long n = (long)op->i[3] * op->i[4];
+    if (!p || *fmt != GL_BGRA || E(op, 7) != GL_UNSIGNED_BYTE || n * 4 > (long)sizeof rgba ||
+        t < GL_TEXTURE_CUBE_MAP_POSITIVE_X || t > GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)
+        return p;
+    const unsigned char *b = p;
+    for (long k = 0; k < n; k++) {
+        rgba[4 * k] = b[4 * k + 2];
+        rgba[4 * k + 1] = b[4 * k + 1];
+        rgba[4 * k + 2] = b[4 * k];
+        rgba[4 * k + 3] = b[4 * k + 3];
+    }
+    *fmt = GL_RGBA;
+    return rgba;
+}
+
 static void x_teximage2d(const struct dt_op *op, struct xstate *x)
 {
     const void *p = dt_texels(op->i[8], E(op, 0), op->i[3], op->i[4], 1, E(op, 6), E(op, 7),
                               x->o->mask);
-    glTexImage2D(E(op, 0), I(op, 1), I(op, 2), I(op, 3), I(op, 4), I(op, 5), E(op, 6), E(op, 7), p);
+    GLenum fmt = E(op, 6);
+    if (x->o->bgra_as_rgba)
+        p = as_rgba(op, p, &fmt);
+    glTexImage2D(E(op, 0), I(op, 1), I(op, 2), I(op, 3), I(op, 4), I(op, 5), fmt, E(op, 7), p);
 }
 
 static void x_teximage1d(const struct dt_op *op, struct xstate *x)

@@ -336,7 +336,7 @@ static int usage(void)
     fprintf(stderr, "usage: cubeshim-difftest [--seed S] [--count N] [--seeds A,B,...] [--gen] [--replay FILE|-]\n"
                     "                         [--mask] [--notes] [--png DIR] [--no-image] [--no-fork]\n"
                     "                         [--no-warm] [--seq-timeout SECONDS] [--exact-filtering]\n"
-                    "                         [--check-profile]\n");
+                    "                         [--check-profile] [--bgra-as-rgba]\n");
     return 2;
 }
 
@@ -365,6 +365,7 @@ static int parse_args(int argc, char **argv, struct options *o)
         else if (!strcmp(a, "--exact-filtering")) dt_gen_exact_filtering = 1;
         else if (!strcmp(a, "--mask")) o->x.mask = 1;
         else if (!strcmp(a, "--notes")) o->x.notes = 1;
+        else if (!strcmp(a, "--bgra-as-rgba")) o->x.bgra_as_rgba = 1;
         else if (!strcmp(a, "--no-image")) o->image = 0;
         else if (!strcmp(a, "--no-fork")) o->fork = 0;
         else if (!strcmp(a, "--no-warm")) o->warm = 0;
