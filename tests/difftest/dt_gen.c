@@ -273,8 +273,9 @@ static void g_any_teximage(struct gen *g)
     g_teximage(g, target, level);
 }
 
-/* Six faces of one level (sometimes all levels), the usual way to make a cube complete. */
-static void g_full_cube(struct gen *g)
+/* Six faces of one level (sometimes all levels), the usual way to make a cube complete.
+ * Returns whether it made all the levels (the default MIN_FILTER, a mipmap one, samples them). */
+static int g_full_cube(struct gen *g)
 {
     static const int sizes[] = { 1, 2, 4, 4, 8, 8, 8, 16, 16, 5, 3 };
     g->size = sizes[dt_below(&g->r, (int)(sizeof sizes / sizeof sizes[0]))];
@@ -292,6 +293,24 @@ static void g_full_cube(struct gen *g)
     if (mip && !dt_gen_exact_filtering)
         OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_MIN_FILTER %s\n",
             dt_chance(&g->r, 50) ? "GL_LINEAR_MIPMAP_LINEAR" : "GL_NEAREST_MIPMAP_NEAREST");
+    return mip;
+}
+
+/* A full cube built on whatever object is bound (the default one too, which no bind
+ * configured): under --exact-filtering, a mipmapped one gets the profile's
+ * parameters, chosen without a random number so that the rest of the sequence stays as it
+ * was (seeds 195 and
+ * 4110 left the profile: six 3x3 faces and six 1x1 ones on the default object of a unit,
+ * sampled with the default NEAREST_MIPMAP_LINEAR, LINEAR and REPEAT). */
+static void g_full_cube_alone(struct gen *g)
+{
+    if (!g_full_cube(g) || !dt_gen_exact_filtering)
+        return;
+    const char *f = g->size & 1 ? "GL_NEAREST" : "GL_LINEAR";
+    OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_MIN_FILTER %s\n", f);
+    OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_MAG_FILTER %s\n", f);
+    OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_WRAP_S GL_CLAMP_TO_EDGE\n");
+    OUT(g, "TexParameteri GL_TEXTURE_CUBE_MAP GL_TEXTURE_WRAP_T GL_CLAMP_TO_EDGE\n");
 }
 
 static void g_subimage(struct gen *g)
@@ -679,7 +698,7 @@ void dt_generate(uint64_t seed, struct dt_buf *out)
         else if (x < 42)
             g_any_teximage(&g);
         else if (x < 44)
-            g_full_cube(&g);
+            g_full_cube_alone(&g);
         else if (x < 47)
             g_subimage(&g);
         else if (x < 50)
