@@ -469,7 +469,7 @@ CUBE_FACES = {'GL_TEXTURE_CUBE_MAP_%s_%s' % (s, a) for s in ('POSITIVE', 'NEGATI
 
 
 def bgra_faces(seq):
-    """D12's trigger: a TexImage2D of a cube face from GL_BGRA data that succeeded."""
+    """D13's trigger: a TexImage2D of a cube face from GL_BGRA data that succeeded."""
     for k, op, res in seq.ops:
         w = op.split()
         if (w[0] == 'TexImage2D' and len(w) > 7 and w[1] in CUBE_FACES and w[7] == 'GL_BGRA'
@@ -478,9 +478,9 @@ def bgra_faces(seq):
     return False
 
 
-def d12_candidate(judged, raw):
-    """An image divergence native shares with the raw host, in a sequence with D12's trigger:
-    to be run again on the raw host with --bgra-as-rgba (Judge.d12)."""
+def d13_candidate(judged, raw):
+    """An image divergence native shares with the raw host, in a sequence with D13's trigger:
+    to be run again on the raw host with --bgra-as-rgba (Judge.d13)."""
     cls, where, _ = judged
     return cls == 'backend' and where == 'image' and bgra_faces(raw)
 
@@ -588,14 +588,14 @@ class Judge:
             m = masks[i] + (nmask[i].image,) if i in nmask else None
             out[i] = (classify(where, raws[i], others[i], natives[j], m,
                                self.backend == 'native'), where, desc)
-        self.d12(out, raws, others, masks, sources)
+        self.d13(out, raws, others, masks, sources)
         return out
 
-    def d12(self, out, raws, others, masks, sources):
-        """D12 (README): where the raw host, given each cube face's GL_BGRA image as the same
+    def d13(self, out, raws, others, masks, sources):
+        """D13 (README): where the raw host, given each cube face's GL_BGRA image as the same
         texels in GL_RGBA order, draws what the backend draws (the image rule, with that run's
         own mask), the divergence was Mesa sampling a BGRA face beside RGBA ones."""
-        cand = [i for i in range(len(out)) if d12_candidate(out[i], raws[i])]
+        cand = [i for i in range(len(out)) if d13_candidate(out[i], raws[i])]
         if not cand:
             return
         src = [sources[i] for i in cand]
@@ -606,7 +606,7 @@ class Judge:
                 continue
             ok, _ = image_verdict(again[j].image, others[i].image, (amask[j].image, masks[i][1]))
             if ok is True:
-                out[i] = ('host-deviation:D12',) + out[i][1:]
+                out[i] = ('host-deviation:D13',) + out[i][1:]
 
     def judge(self, raw, other, source):
         return self.judge_many([raw], [other], [source])[0]

@@ -55,7 +55,7 @@ extern int dt_gen_exact_filtering;
 struct dt_exec_opts {
     int mask;                   /* seam-mask rendering: faces uniform, colours white, see README */
     int notes;                  /* print spec notes (incomplete cube beside another target) */
-    int bgra_as_rgba;           /* cube faces' GL_BGRA uploads sent as GL_RGBA (the D12 rule) */
+    int bgra_as_rgba;           /* cube faces' GL_BGRA uploads sent as GL_RGBA (the D13 rule) */
 };
 /* Runs one op, appends its results (queries) to res; errors are collected by the caller. */
 int dt_exec(const struct dt_op *op, const struct dt_exec_opts *o, struct dt_buf *res);

@@ -163,7 +163,7 @@ const void *dt_texels(long pat, GLenum target, long w, long h, long d, GLenum fm
 
 static void x_bind(const struct dt_op *op, struct xstate *x) { glBindTexture(E(op, 0), U(op, 1)); }
 
-/* --bgra-as-rgba (difftest.py, the D12 rule): a cube face's GL_BGRA GL_UNSIGNED_BYTE image as
+/* --bgra-as-rgba (difftest.py, the D13 rule): a cube face's GL_BGRA GL_UNSIGNED_BYTE image as
  * the same texels in GL_RGBA order, blue and red bytes exchanged (OpenGL 1.2, 3.6.4: BGRA's
  * components are B, G, R, A in that order; the image it specifies is the same). */
 static const void *as_rgba(const struct dt_op *op, const void *p, GLenum *fmt)

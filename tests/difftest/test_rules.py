@@ -208,25 +208,25 @@ ENABLE = ['Enable GL_TEXTURE_CUBE_MAP']
 DRAW = ['Sphere 0.0 0.0 -0.2 0.6 8 4 N']
 
 
-def test_d12_trigger():
-    """D12's trigger: a cube face's TexImage2D from GL_BGRA data that succeeded."""
+def test_d13_trigger():
+    """D13's trigger: a cube face's TexImage2D from GL_BGRA data that succeeded."""
     ti = 'TexImage2D %s 0 GL_RGBA 1 1 0 %s GL_UNSIGNED_BYTE 335 | %s'
     def trig(target='GL_TEXTURE_CUBE_MAP_POSITIVE_Z', fmt='GL_BGRA', res='e=0'):
         return dt.bgra_faces(seq(ti % (target, fmt, res)))
-    check('D12 trigger: a BGRA face', trig(), True)
-    check('D12 trigger: not an RGBA face', trig(fmt='GL_RGBA'), False)
-    check('D12 trigger: not a failed upload', trig(res='e=INVALID_VALUE'), False)
-    check('D12 trigger: not a 2D texture', trig(target='GL_TEXTURE_2D'), False)
-    check('D12 trigger: not the proxy', trig(target='GL_PROXY_TEXTURE_CUBE_MAP'), False)
+    check('D13 trigger: a BGRA face', trig(), True)
+    check('D13 trigger: not an RGBA face', trig(fmt='GL_RGBA'), False)
+    check('D13 trigger: not a failed upload', trig(res='e=INVALID_VALUE'), False)
+    check('D13 trigger: not a 2D texture', trig(target='GL_TEXTURE_2D'), False)
+    check('D13 trigger: not the proxy', trig(target='GL_PROXY_TEXTURE_CUBE_MAP'), False)
     img = (1, 'image', '')
-    check('D12 is tried for a backend image divergence', dt.d12_candidate(
+    check('D13 is tried for a backend image divergence', dt.d13_candidate(
         ('backend',) + img[1:], seq(ti % ('GL_TEXTURE_CUBE_MAP_POSITIVE_Z', 'GL_BGRA', 'e=0'))), True)
-    check('D12 is not tried where native agrees with the backend', dt.d12_candidate(
+    check('D13 is not tried where native agrees with the backend', dt.d13_candidate(
         ('layer',) + img[1:], seq(ti % ('GL_TEXTURE_CUBE_MAP_POSITIVE_Z', 'GL_BGRA', 'e=0'))), False)
 
 
-def test_d12(runner):
-    """D12: the raw host run again with the BGRA faces given in RGBA order must draw what the
+def test_d13(runner):
+    """D13: the raw host run again with the BGRA faces given in RGBA order must draw what the
     backend drew; then the divergence is Mesa's, otherwise it stays the backend's."""
     faces = ['TexImage2D GL_TEXTURE_CUBE_MAP_%s 0 GL_RGBA 1 1 0 GL_RGBA GL_UNSIGNED_BYTE %d' %
              (f, 100 + 37 * k) for k, f in enumerate(('POSITIVE_X', 'NEGATIVE_X', 'POSITIVE_Y',
@@ -237,17 +237,17 @@ def test_d12(runner):
     moved = text.replace(rect, 'Rect -0.299 -0.699 0.679 0.121')
     raw, rgba, rgba_moved = [runner.replay('raw', [t], x)[0].get(0) for t, x in (
         (text, []), (text, ['--bgra-as-rgba']), (moved, ['--bgra-as-rgba']))]
-    check('D12 control: Mesa swaps the BGRA face (raw differs from the same texels in RGBA)',
+    check('D13 control: Mesa swaps the BGRA face (raw differs from the same texels in RGBA)',
           raw.image != rgba.image, True)
     judge = dt.Judge(runner, 'clip')
     def cls(other):
         masks = judge.aux('raw', [('text', text)], ['--mask'])[0].image
         out = [('backend', 'image', '')]
-        judge.d12(out, [raw], [other], {0: (masks, masks)}, [('text', text)])
+        judge.d13(out, [raw], [other], {0: (masks, masks)}, [('text', text)])
         return out[0][0]
-    check('D12: the backend draws the face as given', cls(rgba), 'host-deviation:D12')
-    check('D12 excuses no backend that draws Mesa\'s swapped face', cls(raw), 'backend')
-    check('D12 excuses no other difference', cls(rgba_moved), 'backend')
+    check('D13: the backend draws the face as given', cls(rgba), 'host-deviation:D13')
+    check('D13 excuses no backend that draws Mesa\'s swapped face', cls(raw), 'backend')
+    check('D13 excuses no other difference', cls(rgba_moved), 'backend')
 
 
 def runner_for(exe):
@@ -371,10 +371,10 @@ def main():
     test_d9()
     test_d11()
     test_d10()
-    test_d12_trigger()
+    test_d13_trigger()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
-        test_d12(runner)
+        test_d13(runner)
         test_d7_notes(runner)
         test_profile_check(runner)
         test_profile_shrink(runner)
