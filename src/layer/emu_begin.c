@@ -116,6 +116,7 @@ static void sync(struct cs_context *c, struct cs_geom *g)
     }
     if (g->in_begin == GB_CAPTURE) {
         if (!t->host_open) {
+            cs_stash_host_error(c);     /* as in w_glBegin: a list may have opened the capture */
             t->host_open = true;
             c->host->glBegin(GL_POINTS);
         }
@@ -140,6 +141,11 @@ static bool begin_mode(GLenum mode)
 static void GLAPIENTRY w_glBegin(GLenum mode)
 {
     HOOK_CTX;
+    /* GL 1.3, 2.5: "No other errors are recorded until GetError is called".  Inside the
+     * Begin the layer records its refusals without asking the host, so what the host holds
+     * from before (a forwarded glPopMatrix that underflowed) is taken now, and stays first. */
+    if (g->in_begin == GB_NONE)
+        cs_stash_host_error(c);
     g->begin_tables->begin(mode);
     /* A mode the host refused (INVALID_ENUM) opened nothing. */
     if (g->in_begin == GB_HOST && !begin_mode(mode))

@@ -74,6 +74,10 @@ void cs_set_error(struct cs_context *ctx, GLenum err, const char *caller)
 {
     if (!ctx || !err)
         return;
+    /* GL 1.3, 2.5: "No other errors are recorded until GetError is called": an error the host
+     * recorded before this one (a forwarded glPopMatrix that underflowed) is the first. */
+    if (!ctx->error)
+        cs_stash_host_error(ctx);
     if (!ctx->error)
         ctx->error = err;
     if (cs_log_level() >= 2) {

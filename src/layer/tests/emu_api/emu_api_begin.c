@@ -190,6 +190,14 @@ static void refused(void)
     GLint w = -1;
     glGetTexLevelParameteriv(FACE(0), 0, GL_TEXTURE_WIDTH, &w);
     expect_val("+X width after it", w, 4);
+    /* 2.5: "No other errors are recorded until GetError is called": the host's error from
+     * before the Begin is the first, not the one the layer raises inside it. */
+    glPopMatrix();
+    triangle_with(b_teximage);
+    errors("glPopMatrix underflowing, then glTexImage2D in Begin", GL_STACK_UNDERFLOW);
+    glPopMatrix();
+    triangle_with(cube_on ? b_disable_cube : b_enable_cube);
+    errors("glPopMatrix underflowing, then glEnable(CUBE_MAP) in Begin", GL_STACK_UNDERFLOW);
     triangle_with(b_push_attrib);
     errors("glPushAttrib in Begin", GL_INVALID_OPERATION);
     expect_val("attribute stack depth after it", geti(GL_ATTRIB_STACK_DEPTH), 0);
