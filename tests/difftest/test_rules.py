@@ -166,6 +166,93 @@ def test_d11():
     check('D11 is a current value only', cls(query='GetFloatv GL_MODELVIEW_MATRIX'), 'backend')
 
 
+D12_DRAWS = {
+    'V': 'Prim GL_TRIANGLES V3f 3 -0.9 -0.9 0 0.9 -0.9 0 0 0.9 0',
+    'N': 'Prim GL_TRIANGLES N3f+V3f 3 0 0 1 -0.9 -0.9 0 0 0 1 0.9 -0.9 0 0 0 1 0 0.9 0',
+    'N2': 'Prim GL_TRIANGLES N3f+V2f 3 0 0 1 -0.9 -0.9 0 0 1 0.9 -0.9 0 0 1 0 0.9',
+    'T': 'Prim GL_TRIANGLES T2f+V3f 3 0 0 -0.9 -0.9 0 1 0 0.9 -0.9 0 0 1 0 0.9 0',
+    'T4': 'Prim GL_TRIANGLES T4f+V3f 3 0 0 0 1 -0.9 -0.9 0 1 0 0 1 0.9 -0.9 0 0 1 0 1 0 0.9 0',
+    'C': 'Prim GL_TRIANGLES C3f+V3f 3 1 0 0 -0.9 -0.9 0 0 1 0 0.9 -0.9 0 0 0 1 0 0.9 0',
+    'S': 'Sphere 0.287 0.096 -0.229 0.451 6 5 NT',
+    'R': 'Rect -0.3 -0.4 0.7 0.1',
+    'BB': 'BadInBegin TexGeni',
+    'AE': 'Arrays ArrayElement GL_TRIANGLES 3 VN 5',
+    'D': 'Arrays DrawArrays GL_TRIANGLES 3 V 5',
+    'DN': 'Arrays DrawArrays GL_TRIANGLES 3 VN 5',
+    'DT': 'Arrays DrawArrays GL_TRIANGLES 3 VT 5',
+    'DE': 'Arrays DrawElements GL_TRIANGLE_FAN 24 VNT 512466984',
+    'E': 'Enable GL_TEXTURE_2D',
+    'G': 'GetIntegerv GL_MODELVIEW_STACK_DEPTH',
+    'CL': 'Color4f 1 0 0 1',
+}
+# list bodies (keys above) and whether calling the list leaves Mesa inside a glBegin: what was
+# measured on Mesa 22.3 (llvmpipe), checked against the host by test_d12_host
+D12_BODIES = [
+    ('N T D', True), ('N C D D', True), ('T N D', True), ('C N D', True), ('N V T D', True),
+    ('T T4 D', True), ('N2 N D', True), ('T BB D', True), ('N S DE', True),
+    ('DN N T D', True), ('N T D E', True), ('N T G D', True), ('N T D E V', True),
+    ('V N D', False), ('N V D', False), ('N N D', False), ('T T D', False), ('N N2 D', False),
+    ('N R D', False), ('N T', False), ('N T R', False), ('N DT', False), ('DN T D', False),
+    ('N DN T D', False), ('N T E D', False), ('N E T D', False), ('N T CL D', False),
+    ('N CL T D', False), ('N T D V', False), ('N T D AE', False), ('N T D R', False),
+    ('AE C D', True), ('N T AE D', True),
+]
+
+
+def d12_body(keys):
+    return [D12_DRAWS[k] for k in keys.split()]
+
+
+def test_d12():
+    """D12: a glCallList of a list that leaves Mesa inside a glBegin: the items from the call to
+    the program's next glBegin/glEnd, and the image."""
+    for keys, want in D12_BODIES:
+        check('D12 model: list %s' % keys,
+              dt.list_sticks_in_begin([w.split() for w in d12_body(keys)], {}), want)
+    body = ['NewList 1 GL_COMPILE | e=0'] + [w + ' | e=0' for w in d12_body('N T D')] + [
+        'PopMatrix | e=STACK_UNDERFLOW', 'EndList | e=0']
+    after = ['CallList 1', 'Enable 0x1234', 'IsEnabled GL_LIGHTING', D12_DRAWS['T'],
+             'PopMatrix']
+    raw = seq(*body, *[a + ' | e=0' for a in after[:3]], after[3] + ' | e=INVALID_OPERATION',
+              'PopMatrix | e=0')
+    spec = seq(*body, 'CallList 1 | e=STACK_UNDERFLOW', 'Enable 0x1234 | e=INVALID_ENUM',
+               'IsEnabled GL_LIGHTING | e=0 v=1', after[3] + ' | e=0', 'PopMatrix | e=STACK_UNDERFLOW')
+    n = len(body)
+    for k, what in ((n, 'the call'), (n + 1, 'a command after it'), (n + 2, 'a glIsEnabled'),
+                    (n + 3, 'the glBegin/glEnd that ends it')):
+        check('D12 covers %s' % what, dt.d12(spec, k), True)
+    check('D12 ends at the program\'s glBegin/glEnd', dt.d12(spec, n + 4), False)
+    check('D12 covers the image', dt.d12(spec, 'image'), True)
+    check('D12: the raw host\'s lost error', classified(raw, spec, raw), 'host-deviation:D12')
+    check('D12: B = native', classified(raw, spec, spec, b_is_native=True), 'host-deviation:D12')
+    plain = ['NewList 1 GL_COMPILE | e=0'] + [w + ' | e=0' for w in d12_body('N T E D')] + [
+        'PopMatrix | e=STACK_UNDERFLOW', 'EndList | e=0']
+    check('D12 needs the list\'s trigger', classified(
+        seq(*plain, 'CallList 1 | e=0'), seq(*plain, 'CallList 1 | e=STACK_UNDERFLOW'),
+        seq(*plain, 'CallList 1 | e=0')), 'backend')
+    check('D12 needs the list called', dt.d12(seq(*body, 'PopMatrix | e=STACK_UNDERFLOW'),
+                                              len(body)), False)
+    nested = body + ['NewList 2 GL_COMPILE | e=0', 'CallList 1 | e=0', 'EndList | e=0',
+                     'CallList 2 | e=STACK_UNDERFLOW']
+    check('D12 follows nested lists', dt.d12(seq(*nested), len(nested) - 1), True)
+    based = body + ['ListBase 1 | e=0', 'CallLists GL_UNSIGNED_BYTE 1 0 | e=STACK_UNDERFLOW']
+    check('D12 adds ListBase', dt.d12(seq(*based), len(based) - 1), True)
+
+
+def test_d12_host(runner):
+    """D12's model against the raw host: after the call, Mesa's glIsEnabled answers GL_FALSE
+    for an enabled capability exactly when the model says the list leaves it inside a glBegin."""
+    texts = ['# seed: %d\nEnable GL_LIGHTING\nNewList 1 GL_COMPILE\n%s\nEndList\nCallList 1\n'
+             'IsEnabled GL_LIGHTING' % (i, '\n'.join(d12_body(keys)))
+             for i, (keys, _) in enumerate(D12_BODIES)]
+    got = runner.replay('raw', texts, ['--no-image'])[0]
+    for i, (keys, want) in enumerate(D12_BODIES):
+        s = got.get(i)
+        res = s.ops[-1][2] if s is not None and s.ops else None
+        check('D12 on the host: list %s' % keys, None if res is None else res.endswith('v=0'),
+              want)
+
+
 def test_d7_notes(runner):
     """dt_judge.c: where the program notes D7 (a level-0 image that does not fit the object's
     images of levels >= 1), run on the raw host."""
@@ -329,9 +416,11 @@ def main():
     test_d9()
     test_d11()
     test_d10()
+    test_d12()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
         test_d7_notes(runner)
+        test_d12_host(runner)
         test_profile_check(runner)
         test_profile_shrink(runner)
     print('%d checks failed' % len(failures) if failures else 'PASS')
