@@ -32,7 +32,8 @@ image are compared.  The rules (README.md says why):
   per-vertex colours, D9 a current value set before a glPopAttrib(CURRENT_BIT) that Mesa still
   draws with, D10 the stale current values after glCallLists of a list ending in a draw and a
   command, right after an array draw, D11 a current value queried in a COMPILE_AND_EXECUTE list
-  after a draw in it (all seven found by this tester, README) —
+  after a draw in it, D12 what follows a call of a list that leaves Mesa inside a glBegin of
+  its own (all eight found by this tester, README) —
   it is a HOST DEVIATION, not a failure.  Otherwise it is a failure: `backend` (native agrees
   with the raw host), `layer` (native agrees with B but no deviation explains it: a bug the
   backends share, or an undocumented Mesa deviation), `three-way`, or `crash`.
