@@ -549,10 +549,17 @@ static void level_param(GLenum target, GLint level, GLenum pname, void *params, 
     case EMU_NOT_CUBE:
         break;
     }
-    if (fv)
-        c->host->glGetTexLevelParameterfv(target, level, pname, params);
-    else
+    if (!fv) {
         c->host->glGetTexLevelParameteriv(target, level, pname, params);
+        return;
+    }
+    /* GL 1.3, 2.5: "the command generating the error is ignored": Mesa 22.3's fv form writes
+     * an uninitialised value for an invalid pname on any target (seeds 25041 37547 45110). */
+    GLfloat *f = params, before = f ? *f : 0;
+    cs_stash_host_error(c);
+    c->host->glGetTexLevelParameterfv(target, level, pname, f);
+    if (cs_host_error_after(c) && f)
+        *f = before;
 }
 
 static void GLAPIENTRY emu_glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname,
