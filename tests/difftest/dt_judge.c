@@ -177,10 +177,14 @@ void dt_note_before(const struct dt_exec_opts *o, const struct dt_op *op, int co
     }
 }
 
+/* Mesa strips borders (D2): its storage holds the images without them, so they fit by their
+ * inner sizes (a bordered 4x4 level 0 is 2x2 there, and a 2x2 level 1 does not fit it: seed
+ * 10420).  Native reports the bordered sizes. */
 static int fits(struct level l, struct level base, GLint lv)
 {
-    GLint w = base.w >> lv, h = base.h >> lv;
-    return l.fmt == base.fmt && l.w == (w < 1 ? 1 : w) && l.h == (h < 1 ? 1 : h);
+    GLint w = (base.w - 2 * base.border) >> lv, h = (base.h - 2 * base.border) >> lv;
+    return l.fmt == base.fmt && l.w - 2 * l.border == (w < 1 ? 1 : w) &&
+           l.h - 2 * l.border == (h < 1 ? 1 : h);
 }
 
 /* After it, with whether it raised an error: what it specified or deleted is no longer lost. */
