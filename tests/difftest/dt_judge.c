@@ -156,18 +156,20 @@ void dt_note_reset(void)
 
 /* Before an op: the note of a GetTexImage (a query executes at once, GL 1.3 5.4), and the
  * images a level-0 face specification may make Mesa lose.  compiling: 0, or the list's mode.
- * Under GL_COMPILE_AND_EXECUTE the judge makes no query (D5: a query there moves Mesa's
- * spurious error) and so notes nothing; what a list does when called is not followed either. */
+ * Under GL_COMPILE_AND_EXECUTE the images are specified as they are compiled, so they are
+ * followed too (these level queries move no error of D5's: the raw transcripts of seeds
+ * 31000..32999, 249 of them with such an image, are the same with and without --notes; seeds
+ * 31770 39408); what a list does when called is not followed. */
 void dt_note_before(const struct dt_exec_opts *o, const struct dt_op *op, int compiling, int opno,
                     FILE *out)
 {
     have_before = 0;
-    if (!o->notes || compiling == GL_COMPILE_AND_EXECUTE)
+    if (!o->notes)
         return;
     if (!strcmp(op->name, "GetTexImage") && op->n >= 2 && is_face((GLenum)op->i[0]) &&
         op->i[1] >= 1 && find_lost(bound_cube(), (GLenum)op->i[0], (GLint)op->i[1]) >= 0)
         fprintf(out, "N %d D7\n", opno);
-    if (specifies_face(op) && op->i[1] == 0 && !compiling) {
+    if (specifies_face(op) && op->i[1] == 0 && compiling != GL_COMPILE) {
         for (GLenum f = 0; f < 6; f++)
             for (GLint lv = 1; lv < DT_D7_LEVELS; lv++)
                 before[f][lv] = level_of(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, lv);
@@ -190,10 +192,10 @@ static int fits(struct level l, struct level base, GLint lv)
 /* After it, with whether it raised an error: what it specified or deleted is no longer lost. */
 void dt_note_after(const struct dt_exec_opts *o, const struct dt_op *op, int compiling, int failed)
 {
-    if (!o->notes || failed || compiling == GL_COMPILE_AND_EXECUTE)
+    if (!o->notes || failed)
         return;
     /* GL 1.3 5.4: DeleteTextures is not compiled, it executes at once */
-    if (compiling && strcmp(op->name, "DeleteTextures"))
+    if (compiling == GL_COMPILE && strcmp(op->name, "DeleteTextures"))
         return;
     if (!strcmp(op->name, "DeleteTextures")) {
         for (int a = 0; a < op->n && a < 8; a++)

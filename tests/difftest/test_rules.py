@@ -275,6 +275,8 @@ def test_d7_notes(runner):
                                                             'EndList', get], []),
         ('D7 note: the query inside a GL_COMPILE list', [nx1, nz0, 'NewList 1 GL_COMPILE', get],
          [(3, 'D7')]),
+        ('D7 note: a level-0 image executed in a COMPILE_AND_EXECUTE list',
+         [nx1, 'NewList 1 GL_COMPILE_AND_EXECUTE', nz0, get], [(3, 'D7')]),
     ]
     texts = ['# seed: %d\n%s' % (i, '\n'.join(c[1])) for i, c in enumerate(cases)]
     got = runner.replay('raw', texts, ['--notes', '--no-image'])[0]
