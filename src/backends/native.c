@@ -409,50 +409,9 @@ static void GLAPIENTRY tm_glMatrixMode(GLenum mode)
  * calls would go into the list) nor inside Begin/End (PopAttrib is an error there). */
 static void reissue_current(struct cs_context *c)
 {
-    const struct cs_host *h = c->host;
     if (c->st.compiling || c->st.in_begin)
         return;
-    /* Every value is read before any is set: once one is set, the next query takes the stale
-     * ones into the reported state too. */
-    struct {
-        GLfloat normal[4], color[4], secondary[4], fog[4], tex[CS_MAX_UNITS][4];
-        GLboolean edge;
-    } cur = { .edge = GL_TRUE };
-    bool v14 = c->info.major > 1 || c->info.minor >= 4;
-    bool multi = c->info.multitexture && h->glActiveTexture && h->glMultiTexCoord4fv;
-    h->glGetFloatv(GL_CURRENT_NORMAL, cur.normal);
-    h->glGetFloatv(GL_CURRENT_COLOR, cur.color);
-    if (v14) {
-        h->glGetFloatv(GL_CURRENT_SECONDARY_COLOR, cur.secondary);
-        h->glGetFloatv(GL_CURRENT_FOG_COORD, cur.fog);
-    }
-    h->glGetBooleanv(GL_EDGE_FLAG, &cur.edge);
-    GLint active = GL_TEXTURE0, coords = 1;
-    if (multi) {
-        h->glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
-        h->glGetIntegerv(GL_MAX_TEXTURE_COORDS, &coords);
-    }
-    coords = coords < CS_MAX_UNITS ? coords : CS_MAX_UNITS;
-    for (GLint u = 0; u < coords; u++) {
-        if (multi)
-            h->glActiveTexture(GL_TEXTURE0 + (GLenum)u);
-        h->glGetFloatv(GL_CURRENT_TEXTURE_COORDS, cur.tex[u]);
-    }
-    h->glNormal3fv(cur.normal);
-    h->glColor4fv(cur.color);
-    if (v14) {
-        h->glSecondaryColor3fv(cur.secondary);
-        h->glFogCoordf(cur.fog[0]);
-    }
-    h->glEdgeFlag(cur.edge);
-    for (GLint u = 0; u < coords; u++) {
-        if (multi)
-            h->glMultiTexCoord4fv(GL_TEXTURE0 + (GLenum)u, cur.tex[u]);
-        else
-            h->glTexCoord4fv(cur.tex[u]);
-    }
-    if (multi)
-        h->glActiveTexture((GLenum)active);
+    cs_host_reissue_current(c);
 }
 
 static void GLAPIENTRY tm_glPopAttrib(void)

@@ -187,6 +187,11 @@ void cs_context_install(struct cs_context *ctx);
 /** Record a GL error the layer raises (the first one is kept, as GL does). */
 void cs_set_error(struct cs_context *ctx, GLenum err, const char *caller);
 
+/** Read every current value of the host (normal, colours, fog coordinate, edge flag, each
+ * unit's texture coordinates), then set them all again (current.c; after glPopAttrib of
+ * CURRENT_BIT, Mesa can draw with values from before the pop). */
+void cs_host_reissue_current(struct cs_context *ctx);
+
 /** Take the host's pending error into ours (before we issue calls whose errors we inspect). */
 void cs_stash_host_error(struct cs_context *ctx);
 

@@ -607,15 +607,8 @@ static void GLAPIENTRY emu_glPushAttrib(GLbitfield mask)
  * clip-popattrib-current-colour, seed 6973). */
 static void reissue_current(struct cs_context *c)
 {
-    struct cs_geom *g = cs_geom(c);
-    if (!g)
-        return;
-    struct cs_emu_vertex cur;
-    cs_emu_lists_suspend(c);
-    cs_geom_query_current(c, g, &cur);
-    unsigned attrs = CS_ATTR_NORMAL | CS_ATTR_COLOR | CS_ATTR_SECONDARY | CS_ATTR_FOG |
-                     CS_ATTR_EDGE | (((1u << g->nunits) - 1) * CS_ATTR_TEX0);
-    cs_geom_restore_current(c, g, &cur, attrs);
+    cs_emu_lists_suspend(c);           /* no host list open: the calls execute */
+    cs_host_reissue_current(c);
     cs_emu_lists_resume(c);
 }
 

@@ -1,5 +1,5 @@
-layer_sources = files('context.c', 'dlhook.c', 'dltramp.S', 'hostlib.c', 'log.c', 'probe.c',
-                      'shadow.c', 'track.c', 'wsi.c')
+layer_sources = files('context.c', 'current.c', 'dlhook.c', 'dltramp.S', 'hostlib.c', 'log.c',
+                      'probe.c', 'shadow.c', 'track.c', 'wsi.c')
 # The layer without the emulation front end: the geometry tests (tests/emu_geom) link their own
 # library from it with a stand-in for the plan.  Emulation sources go below this line.
 layer_base_sources = layer_sources
