@@ -365,8 +365,10 @@ def triggers(native):
             body.append(w)
         if w[0] == 'EndList' and ok and compiling and name is not None:
             lists[name] = body
-        if w[0] == 'CallList' and len(w) > 1 and colours_after_colour_array(lists.get(w[1], [])):
-            t.setdefault('D8', k)
+        called = calllists_names(w, base) if w[0] == 'CallLists' else \
+            w[1:2] if w[0] == 'CallList' else []
+        if any(colours_after_colour_array(lists.get(n, [])) for n in called):
+            t.setdefault('D8', k)       # glCallLists runs each list as glCallList does (5.4)
         if w[0] in ('TexImage2D', 'CopyTexImage2D') and ok:
             border = w[6] if w[0] == 'TexImage2D' else (w[8] if len(w) > 8 else '0')
             if border == '1':

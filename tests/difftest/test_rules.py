@@ -107,6 +107,13 @@ def test_d8():
     plain = [body[0], 'Arrays DrawArrays GL_TRIANGLES 3 VN 77 | e=0'] + body[2:]
     check('D8 needs a colour array', dt.triggers(seq(*plain)).get('D8'), None)
     check('D8 needs the list called', dt.triggers(seq(*body[:4])).get('D8'), None)
+    calls = body[:4] + ['CallLists GL_UNSIGNED_BYTE 2 1 3 | e=0']
+    check('D8 fires at a CallLists of such a list (seed 33550)', dt.triggers(seq(*calls)).get('D8'),
+          4)
+    based = body[:4] + ['ListBase 1 | e=0', 'CallLists GL_UNSIGNED_BYTE 1 2 | e=0']
+    check('D8 adds ListBase', dt.triggers(seq(*based)).get('D8'), 5)
+    other = body[:4] + ['CallLists GL_UNSIGNED_BYTE 1 2 | e=0']
+    check('D8 needs that list among those called', dt.triggers(seq(*other)).get('D8'), None)
 
 
 def test_d9():
