@@ -38,12 +38,9 @@
 
 #include <GL/glext.h>
 #include <math.h>
-#include <pthread.h>
-#include <semaphore.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #define CLIP_SEEN_BITS 12
 
@@ -51,10 +48,8 @@ struct clip_seen {
     uint32_t stamp, idx;
 };
 
-/* What building one draw (or part of a draw) works in and results in: pure C, no GL (build),
- * so that the builder thread can fill one while the main thread draws from the other. */
-struct clip_work {
-    struct clip_build b;           /* the runs; work[0].b also holds the draw's settings */
+struct clip_ctx {
+    struct clip_build b;
     float *dir;
     float *win;                    /* n * 2: normalized device x, y (facing) */
     struct clip_vclass *cls;
@@ -62,41 +57,19 @@ struct clip_work {
     uint32_t *rep;                 /* per vertex: the earlier vertex with the same inputs */
     bool rep_valid;                /* rep is this draw's (vertex_coords found the repeats) */
     unsigned *uniq;                /* the vertices computed (vertex_coords) */
+    struct cs_emu_vertex *tri;     /* quads runs re-split as triangles */
+    size_t cap_tri;
     struct cs_emu_vertex *wv;
     unsigned char *mark;
     struct clip_lit *lit[2];
     size_t cap;
-    struct clip_seen *seen;        /* recent vertices by input_hash (vertex_coords) */
-    uint32_t stamp;                /* entries of this draw: seen[].stamp == stamp */
-    struct clip_cache_key key;     /* the draw's cache key and hash (draw_part) */
-    uint64_t hash;
-};
-
-/* The builder thread (clip_draw's parts): one job at a time, posted and awaited by the main
- * thread. */
-struct clip_builder {
-    pthread_t thread;
-    sem_t start, done;
-    bool running, quit;
-    /* the job */
-    const struct cs_emu_plan *p;
-    struct clip_work *w;
-    struct cs_emu_prims g;
-    struct host_state *hs;
-    unsigned attrs;
-    bool quads02, ok;
-};
-
-struct clip_ctx {
-    struct clip_work work[2];
-    struct cs_emu_vertex *tri;     /* quads runs re-split as triangles */
-    size_t cap_tri;
     struct clip_lighting lighting;
     struct clip_quad_rule quads;
     struct clip_emitter emitter;
     struct clip_cache cache;
-    struct clip_builder builder;
-    int threads;                   /* -1 not decided yet, 0 no builder thread, 1 one */
+    struct clip_cache_key key;
+    struct clip_seen *seen;        /* recent vertices by input_hash (vertex_coords) */
+    uint32_t stamp;                /* entries of this draw: seen[].stamp == stamp */
     bool fences;                   /* the host has glFenceSync (kick) */
     size_t unkicked;               /* vertices drawn since the last fence */
 };
@@ -104,14 +77,12 @@ struct clip_ctx {
 static struct clip_ctx *clip_of(struct cs_context *c)
 {
     void **slot = cs_emu_backend_data(c);
-    if (!*slot && (*slot = calloc(1, sizeof(struct clip_ctx)))) {
+    if (!*slot && (*slot = calloc(1, sizeof(struct clip_ctx))))
         ((struct clip_ctx *)*slot)->cache.enabled = -1;
-        ((struct clip_ctx *)*slot)->threads = -1;
-    }
     return *slot;
 }
 
-static bool reserve(struct clip_work *x, size_t n)
+static bool reserve(struct clip_ctx *x, size_t n, unsigned nunits)
 {
     if (n <= x->cap)
         return true;
@@ -134,6 +105,7 @@ static bool reserve(struct clip_work *x, size_t n)
     RE(lit[0], sizeof(struct clip_lit));
     RE(lit[1], sizeof(struct clip_lit));
 #undef RE
+    (void)nunits;
     x->cap = cap;
     return true;
 }
@@ -309,7 +281,7 @@ static bool path_rule(const struct clip_ctx *x, const struct clip_path_rule *r,
      * and 7632, the last a glArrayElement block and a glRect (tests/difftest/README.md) — and
      * flat lit drawing with neither depth test nor a texture environment reading the colour,
      * which stays on llvmpipe's path.) */
-    if (x->work[0].b.flat && hs->lighting && r->flat_lit != r->arrays)
+    if (x->b.flat && hs->lighting && r->flat_lit != r->arrays)
         return r->flat_lit;
     if (hs->stipple && r->stipple != r->arrays)
         return r->stipple;
@@ -545,7 +517,7 @@ static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct c
 
 /* Directions (cube units, texture matrix applied), their classes, and CPU texture
  * coordinates (texgen units) of vertices index[0 .. n-1] (0 .. n-1 when index is NULL). */
-static void coords_of(const struct cs_emu_plan *p, struct clip_work *x,
+static void coords_of(const struct cs_emu_plan *p, struct clip_ctx *x,
                       const struct cs_emu_prims *g, struct cs_emu_vertex *wv,
                       const unsigned *index, size_t n)
 {
@@ -621,7 +593,7 @@ static unsigned input_hash(const struct cs_emu_vertex *v)
  * takes its results (a mesh of quads sends each vertex four times, a joined strip twice):
  * a table of recent vertices by hash finds them.  When the first vertices show few repeats,
  * all go in one batch. */
-static void vertex_coords(const struct cs_emu_plan *p, struct clip_work *x,
+static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
                           const struct cs_emu_prims *g, struct cs_emu_vertex *wv)
 {
     const struct clip_build *b = &x->b;
@@ -675,18 +647,17 @@ static void vertex_coords(const struct cs_emu_plan *p, struct clip_work *x,
 }
 
 /* Lighting and SPHERE_MAP for the vertices of the primitives that will be split. */
-static void cpu_per_vertex(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *cx,
-                           struct clip_work *x, const struct cs_emu_prims *g,
-                           struct cs_emu_vertex *wv, struct host_state *hs, struct clip_draw *d)
+static void cpu_per_vertex(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
+                           const struct cs_emu_prims *g, struct cs_emu_vertex *wv,
+                           struct host_state *hs, struct clip_draw *d)
 {
     if (hs->cpu_lighting) {
-        /* (The builder thread builds no draw lit here: clip_light_read asks the host.) */
-        clip_light_read(c, p, &cx->lighting);
-        hs->two_side = cx->lighting.two_side;
-        hs->separate_specular = cx->lighting.separate_specular;
+        clip_light_read(c, p, &x->lighting);
+        hs->two_side = x->lighting.two_side;
+        hs->separate_specular = x->lighting.separate_specular;
         for (size_t i = 0; i < g->n; i++)
             if (x->mark[i])
-                clip_light_vertex(&cx->lighting, &g->v[i], &x->lit[0][i],
+                clip_light_vertex(&x->lighting, &g->v[i], &x->lit[0][i],
                                   hs->two_side ? &x->lit[1][i] : NULL);
         d->lit_front = x->lit[0];
         d->lit_back = hs->two_side ? x->lit[1] : NULL;
@@ -796,15 +767,11 @@ static void device_xy(const struct clip_window *w, const struct cs_emu_vertex *v
 
 /* Coordinates, classes, CPU colours and the runs of a draw not in the cache.  Returns whether
  * lighting was done here (the runs then depend on it). */
-static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *cx,
-                  struct clip_work *x, const struct cs_emu_prims *g, struct host_state *hs,
-                  unsigned attrs, bool quads02, bool *ok)
+static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
+                  const struct cs_emu_prims *g, struct host_state *hs, unsigned attrs,
+                  bool quads02, bool *ok)
 {
     struct clip_build *b = &x->b;
-    if (!reserve(x, g->n)) {
-        *ok = false;
-        return false;
-    }
     /* A working copy of the vertices when some of their coordinates are the layer's. */
     bool copy = p->texgen_units || hs->sphere_units;
     struct cs_emu_vertex *wv = copy ? x->wv : NULL;
@@ -832,7 +799,7 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     if (b->nunits && (hs->cpu_lighting || hs->sphere_units)) {
         memset(x->mark, 0, g->n);
         if (clip_build_mark(b, &d, x->mark)) {
-            cpu_per_vertex(c, p, cx, x, g, wv, hs, &d);
+            cpu_per_vertex(c, p, x, g, wv, hs, &d);
             lit = hs->cpu_lighting;
         }
     }
@@ -840,41 +807,23 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     return lit;
 }
 
-/* The runs of a draw built into w (build's result: ok, lit), drawn, then offered to the cache
- * (whose key and hash are w's when `cache`). */
-static void draw_built(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
-                       struct clip_work *w, const struct cs_emu_prims *g,
-                       const struct host_state *hs, unsigned attrs, bool quads02, bool ok,
-                       bool lit, bool cache)
-{
-    if (!ok) {
-        cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
-        return;
-    }
-    const struct cs_emu_vertex *last = g->n ? &g->v[g->n - 1] : NULL;
-    emit_all(c, p, x, &w->b, hs, attrs, quads02, last, false);
-    if (cache) {
-        w->key.lit = lit;
-        if (lit)
-            memcpy(&w->key.lighting, &x->lighting, sizeof x->lighting);
-        clip_cache_offer(&x->cache, w->hash, &w->key, g->v, &w->b);
-    }
-}
-
-/* One draw, or one part of a draw: its runs from the cache or built (in w), then drawn. */
+/* One draw, or one part of a draw: its runs from the cache or built, then drawn. */
 static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
-                      struct clip_work *w, const struct cs_emu_prims *g, struct host_state hs,
-                      unsigned attrs, bool quads02)
+                      const struct cs_emu_prims *g, struct host_state hs, unsigned attrs,
+                      bool quads02)
 {
+    struct clip_build *b = &x->b;
+    const struct cs_emu_vertex *last = g->n ? &g->v[g->n - 1] : NULL;
     bool cache = clip_cache_enabled(&x->cache);
+    uint64_t hash = 0;
     if (cache) {
-        cache_key(&w->key, p, g, &w->b, &hs, attrs, quads02);
-        w->hash = clip_cache_hash(&w->key, g->v);
+        cache_key(&x->key, p, g, b, &hs, attrs, quads02);
+        hash = clip_cache_hash(&x->key, g->v);
         struct light_reader lr = { c, p };
-        struct clip_cache_entry *e = clip_cache_find(&x->cache, w->hash, &w->key, g->v,
-                                                     read_lighting, &lr);
+        struct clip_cache_entry *e = clip_cache_find(&x->cache, hash, &x->key, g->v,
+                                                           read_lighting, &lr);
         if (e) {
-            struct clip_build view = w->b;
+            struct clip_build view = *b;
             view.run = e->runs;
             view.nrun = e->nrun;
             view.any_cpu = e->any_cpu;
@@ -882,13 +831,23 @@ static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct 
                 hs.two_side = e->key.lighting.two_side;
                 hs.separate_specular = e->key.lighting.separate_specular;
             }
-            emit_all(c, p, x, &view, &hs, attrs, quads02, g->n ? &g->v[g->n - 1] : NULL, true);
+            emit_all(c, p, x, &view, &hs, attrs, quads02, last, true);
             return;
         }
     }
     bool ok;
-    bool lit = build(c, p, x, w, g, &hs, attrs, quads02, &ok);
-    draw_built(c, p, x, w, g, &hs, attrs, quads02, ok, lit, cache);
+    bool lit = build(c, p, x, g, &hs, attrs, quads02, &ok);
+    if (!ok) {
+        cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
+        return;
+    }
+    emit_all(c, p, x, b, &hs, attrs, quads02, last, false);
+    if (cache) {
+        x->key.lit = lit;
+        if (lit)
+            memcpy(&x->key.lighting, &x->lighting, sizeof x->lighting);
+        clip_cache_offer(&x->cache, hash, &x->key, g->v, b);
+    }
 }
 
 /* llvmpipe rasterizes in threads of its own, but only what was flushed: a large draw goes in
@@ -947,148 +906,15 @@ static void kick(struct cs_context *c, struct clip_ctx *x, size_t n, bool now)
     h->glDeleteSync(h->glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
 }
 
-/* The builder thread: while the main thread hands part k to the host (which bins it on the
- * main thread, its rasterizer threads idle meanwhile), it builds part k+1 -- pure C over the
- * captured vertices (build: no GL call; draws that light on the CPU ask the host for the
- * lighting, and are not built there).  The host sees the same calls in the same order, with the
- * same bytes.  CUBESHIM_CLIP_THREAD=0: no builder (to measure what it buys); none either on a
- * single processor. */
-static void *builder_main(void *arg)
-{
-    struct clip_builder *t = arg;
-    for (;;) {
-        while (sem_wait(&t->start) != 0)
-            ;
-        if (t->quit)
-            return NULL;
-        bool lit = build(NULL, t->p, NULL, t->w, &t->g, t->hs, t->attrs, t->quads02, &t->ok);
-        (void)lit;                        /* false: no lighting here */
-        sem_post(&t->done);
-    }
-}
-
-static bool builder_usable(struct clip_ctx *x)
-{
-    if (x->threads < 0) {
-        const char *e = getenv("CUBESHIM_CLIP_THREAD");
-        struct clip_builder *t = &x->builder;
-        x->threads = 0;
-        if (!(e && *e == '0') && sysconf(_SC_NPROCESSORS_ONLN) >= 2 &&
-            sem_init(&t->start, 0, 0) == 0) {
-            if (sem_init(&t->done, 0, 0) != 0) {
-                sem_destroy(&t->start);
-            } else if (pthread_create(&t->thread, NULL, builder_main, t) != 0) {
-                sem_destroy(&t->start);
-                sem_destroy(&t->done);
-            } else {
-                t->running = true;
-                x->threads = 1;
-            }
-        }
-    }
-    return x->threads == 1;
-}
-
-static void builder_stop(struct clip_builder *t)
-{
-    if (!t->running)
-        return;
-    t->quit = true;
-    sem_post(&t->start);
-    pthread_join(t->thread, NULL);
-    sem_destroy(&t->start);
-    sem_destroy(&t->done);
-    t->running = false;
-}
-
-/* Start building part g into w on the builder, unless the cache may hold it (then the main
- * thread looks it up when its turn comes: draw_part). */
-static bool builder_post(struct clip_ctx *x, const struct cs_emu_plan *p, struct clip_work *w,
-                         const struct cs_emu_prims *g, struct host_state *hs, unsigned attrs,
-                         bool quads02)
-{
-    if (clip_cache_enabled(&x->cache)) {
-        cache_key(&w->key, p, g, &x->work[0].b, hs, attrs, quads02);
-        w->hash = clip_cache_hash(&w->key, g->v);
-        if (clip_cache_holds(&x->cache, w->hash))
-            return false;
-    }
-    struct clip_builder *t = &x->builder;
-    t->p = p;
-    t->w = w;
-    t->g = *g;
-    t->hs = hs;
-    t->attrs = attrs;
-    t->quads02 = quads02;
-    sem_post(&t->start);
-    return true;
-}
-
-static void builder_wait(struct clip_builder *t)
-{
-    while (sem_wait(&t->done) != 0)
-        ;
-}
-
-/* The draw's settings, set by clip_draw in work[0].b, into another build. */
-static void copy_settings(struct clip_build *b, const struct clip_build *s)
-{
-    b->nunits = s->nunits;
-    memcpy(b->unit, s->unit, sizeof b->unit);
-    b->ordered = s->ordered;
-    b->flat = s->flat;
-    b->edge_flags = s->edge_flags;
-    b->point_mode = s->point_mode;
-    b->cpu_is_host = s->cpu_is_host;
-}
-
-/* A draw in parts (see CLIP_PART_FIRST): part k drawn from work[k % 2] while the builder
- * builds part k+1 into the other. */
-static void draw_parts(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
-                       const struct cs_emu_prims *g, const struct host_state *hs,
-                       unsigned attrs, bool quads02, unsigned per)
-{
-    bool pipe = !hs->cpu_lighting && builder_usable(x);
-    copy_settings(&x->work[1].b, &x->work[0].b);
-    struct host_state part_hs[2] = { *hs, *hs };
-    bool posted = false;                  /* part k is being built by the builder */
-    for (size_t at = 0, k = 0; at < g->n; k++) {
-        struct cs_emu_prims part = *g;
-        part.v = g->v + at;
-        part.n = part_length(g, per, at, (unsigned)k);
-        struct clip_work *w = &x->work[k & 1];
-        bool built = posted;
-        if (posted)
-            builder_wait(&x->builder);
-        posted = false;
-        size_t next_at = at + part.n;
-        if (pipe && next_at < g->n) {
-            struct cs_emu_prims next = *g;
-            next.v = g->v + next_at;
-            next.n = part_length(g, per, next_at, (unsigned)k + 1);
-            part_hs[(k + 1) & 1] = *hs;
-            posted = builder_post(x, p, &x->work[(k + 1) & 1], &next, &part_hs[(k + 1) & 1],
-                                  attrs, quads02);
-        }
-        if (built)
-            draw_built(c, p, x, w, &part, &part_hs[k & 1], attrs, quads02, x->builder.ok, false,
-                       clip_cache_enabled(&x->cache));
-        else
-            draw_part(c, p, x, w, &part, *hs, attrs, quads02);
-        kick(c, x, part.n, true);
-        at = next_at;
-    }
-}
-
 static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
                       const struct cs_emu_prims *g)
 {
     struct clip_ctx *x = clip_of(c);
-    if (!x) {
+    if (!x || !reserve(x, g->n, 0)) {
         cs_error_once("oom-clip", "out of memory: the clip backend skips a draw");
         return;
     }
-    struct clip_build *b = &x->work[0].b;
+    struct clip_build *b = &x->b;
     b->nunits = 0;
     for (unsigned u = 0; u < CS_EMU_UNITS && b->nunits < CLIP_MAX_UNITS; u++)
         if (p->cube_units & (1u << u))
@@ -1103,27 +929,18 @@ static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
     unsigned attrs = draw_attrs(p, g, b, &hs);
     unsigned per = part_prims(g, b);
     if (!per) {
-        draw_part(c, p, x, &x->work[0], g, hs, attrs, quads02);
+        draw_part(c, p, x, g, hs, attrs, quads02);
         kick(c, x, g->n, false);
         return;
     }
-    draw_parts(c, p, x, g, &hs, attrs, quads02, per);
-}
-
-static void work_free(struct clip_work *w)
-{
-    clip_build_free(&w->b);
-    free(w->dir);
-    free(w->win);
-    free(w->seen);
-    free(w->cls);
-    free(w->strict);
-    free(w->rep);
-    free(w->uniq);
-    free(w->wv);
-    free(w->mark);
-    free(w->lit[0]);
-    free(w->lit[1]);
+    for (size_t at = 0, k = 0; at < g->n; k++) {
+        struct cs_emu_prims part = *g;
+        part.v = g->v + at;
+        part.n = part_length(g, per, at, (unsigned)k);
+        draw_part(c, p, x, &part, hs, attrs, quads02);
+        kick(c, x, part.n, true);
+        at += part.n;
+    }
 }
 
 static void clip_detach_ctx(struct cs_context *c)
@@ -1132,12 +949,21 @@ static void clip_detach_ctx(struct cs_context *c)
     struct clip_ctx *x = *slot;
     if (!x)
         return;
-    builder_stop(&x->builder);
-    for (int i = 0; i < 2; i++)
-        work_free(&x->work[i]);
+    clip_build_free(&x->b);
+    free(x->dir);
+    free(x->win);
+    free(x->seen);
     clip_emitter_free(&x->emitter);
     clip_cache_free(&x->cache);
+    free(x->cls);
+    free(x->strict);
+    free(x->rep);
+    free(x->uniq);
     free(x->tri);
+    free(x->wv);
+    free(x->mark);
+    free(x->lit[0]);
+    free(x->lit[1]);
     free(x);
     *slot = NULL;
 }

@@ -150,14 +150,6 @@ struct clip_cache_entry *clip_cache_find(struct clip_cache *c, uint64_t hash,
     return NULL;
 }
 
-bool clip_cache_holds(const struct clip_cache *c, uint64_t hash)
-{
-    for (size_t i = 0; i < c->n; i++)
-        if (c->e[i].hash == hash)
-            return true;
-    return false;
-}
-
 static void drop(struct clip_cache *c, size_t i)
 {
     struct clip_cache_entry *e = &c->e[i];

@@ -60,9 +60,6 @@ struct clip_cache_entry *clip_cache_find(struct clip_cache *c, uint64_t hash,
                                                                      struct clip_lighting *L),
                                                void *ctx);
 
-/** Does some kept entry have this hash (so that clip_cache_find may find it)? */
-bool clip_cache_holds(const struct clip_cache *c, uint64_t hash);
-
 /** After building: keep the runs if this draw was seen before (and memory allows). */
 void clip_cache_offer(struct clip_cache *c, uint64_t hash, const struct clip_cache_key *k,
                       const struct cs_emu_vertex *v, const struct clip_build *b);
