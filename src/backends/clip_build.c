@@ -109,6 +109,7 @@ void clip_build_free(struct clip_build *b)
     }
     free(b->pool);
     free(b->gen);
+    free(b->gen_win);
     free(b->used);
     free(b->memo);
     clip_split_free(&b->split);
@@ -651,6 +652,21 @@ static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, c
     return true;
 }
 
+/* A piece corner's window position for zero_area, computed once per piece (a corner is in
+ * several fan triangles): state 0 not yet, 1 in *p, 2 outside the view volume. */
+struct clip_corner_win {
+    double p[2];
+    unsigned char state;
+};
+
+static bool corner_window(const struct clip_window *w, const struct cs_emu_vertex *v,
+                          struct clip_corner_win *cw)
+{
+    if (!cw->state)
+        cw->state = to_window(w, v->pos, cw->p) ? 1 : 2;
+    return cw->state == 1;
+}
+
 /* A fan triangle of a piece with two equal positions (several corners of a piece at the point
  * where a direction vanishes, which every face meets): in polygon mode FILL it makes no
  * fragment, so it is not sent.  Besides saving work this avoids an llvmpipe bug (Mesa 22.3.6):
@@ -658,11 +674,12 @@ static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, c
  * positions coincide is not drawn at all (softpipe draws it; 6 or 12 vertices draw it;
  * regress/clip-degenerate-pieces-coverage).  In LINE and POINT modes they are kept. */
 static bool zero_area(const struct clip_build *b, const struct clip_window *w,
-                      const struct cs_emu_vertex *p, const struct cs_emu_vertex *q,
-                      const struct cs_emu_vertex *r)
+                      const struct cs_emu_vertex *gv, struct clip_corner_win *cw, unsigned i,
+                      unsigned j, unsigned k)
 {
     if (b->edge_flags || b->point_mode)
         return false;
+    const struct cs_emu_vertex *p = &gv[i], *q = &gv[j], *r = &gv[k];
     if (!memcmp(p->pos, q->pos, sizeof p->pos) || !memcmp(q->pos, r->pos, sizeof p->pos) ||
         !memcmp(p->pos, r->pos, sizeof p->pos))
         return true;
@@ -671,10 +688,10 @@ static bool zero_area(const struct clip_build *b, const struct clip_window *w,
      * same llvmpipe bug when sent (regress/clip-degenerate-window-pieces, seed 9394: a
      * reflection-mapped glRect lost a piece beside such ones).  A triangle the host clips is
      * kept. */
-    double P[2], Q[2], R[2];
-    if (!w || !to_window(w, p->pos, P) || !to_window(w, q->pos, Q) || !to_window(w, r->pos, R))
+    if (!w || !corner_window(w, p, &cw[i]) || !corner_window(w, q, &cw[j]) ||
+        !corner_window(w, r, &cw[k]))
         return false;
-    return side(P, Q, R[0], R[1], w->snap) == 0;
+    return side(cw[i].p, cw[j].p, cw[k].p[0], cw[k].p[1], w->snap) == 0;
 }
 
 /* One triangle of a decomposed primitive: tri[0..2] in the host's order, boundary[k] the edge
@@ -733,11 +750,14 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
         /* Each polygon vertex once (the fan repeats them), then the fan from the piece's
          * first vertex: edge k of the polygon is (k, k+1). */
         struct cs_emu_vertex *gv = b->gen, *gb = b->gen + pc->count;
+        if (!grow((void **)&b->gen_win, &b->cap_gen_win, pc->count, sizeof *b->gen_win))
+            return false;
+        memset(b->gen_win, 0, pc->count * sizeof *b->gen_win);
         for (unsigned k = 0; k < pc->count; k++)
             gen_vertex(b, d, r, tri, &s->v[s->poly[pc->first + k]], centre, prov, &gv[k],
                        back ? &gb[k] : NULL);
         for (unsigned k = 1; k + 1 < pc->count; k++) {
-            if (zero_area(b, d->window, &gv[0], &gv[k], &gv[k + 1]))
+            if (zero_area(b, d->window, gv, b->gen_win, 0, k, k + 1))
                 continue;
             unsigned corner[3] = { 0, k, k + 1 };
             for (int j = 0; j < 3; j++) {

@@ -33,6 +33,7 @@
 
 struct clip_packed;
 struct clip_memo;
+struct clip_corner_win;
 
 enum clip_kind { CLIP_HOST, CLIP_CPU };
 
@@ -81,6 +82,8 @@ struct clip_build {
     struct clip_split split;
     struct cs_emu_vertex *gen;        /* a split piece's vertices, generated once each */
     size_t cap_gen;
+    struct clip_corner_win *gen_win;  /* their window positions (zero_area) */
+    size_t cap_gen_win;
     unsigned char *used;              /* per split vertex: a corner of some piece */
     size_t cap_used;
     struct clip_memo *memo;           /* one cube unit: per vertex its last face coordinates */
