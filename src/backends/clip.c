@@ -405,19 +405,18 @@ static void emit_two_sided(struct emit *e, const struct clip_run *r)
         h->glDisable(GL_CULL_FACE);
 }
 
-/* Run r as it is (its strips as one multi-draw), packed once and kept when it is a cache
- * entry's (drawn again frame after frame: no packing then). */
-static void emit_plain(struct emit *e, const struct clip_run *r, GLenum mode, unsigned attrs)
+/* Run r as it is (its strips as one multi-draw), packed once and kept in r when it is a
+ * cache entry's (drawn again frame after frame: no packing then; the entry frees it). */
+static void emit_plain(struct emit *e, struct clip_run *r, GLenum mode, unsigned attrs)
 {
     const GLint *first = r->nstrip ? r->first : NULL;
     size_t nprim = r->nstrip ? r->nstrip : 1;
     if (e->keep) {
-        struct clip_run *k = (struct clip_run *)r;        /* the cache's own, see clip_cache_find */
-        if (!k->packed)
-            k->packed = calloc(1, sizeof *k->packed);
-        if (k->packed && ((k->packed->buf && k->packed->attrs == attrs) ||
-                          clip_emit_pack(e->c, k->packed, r->v, r->n, attrs))) {
-            clip_emit_packed(e->c, &e->x->emitter, mode, k->packed, r->n, first, r->count, nprim);
+        if (!r->packed)
+            r->packed = calloc(1, sizeof *r->packed);
+        if (r->packed && ((r->packed->buf && r->packed->attrs == attrs) ||
+                          clip_emit_pack(e->c, r->packed, r->v, r->n, attrs))) {
+            clip_emit_packed(e->c, &e->x->emitter, mode, r->packed, r->n, first, r->count, nprim);
             return;
         }
     }
@@ -428,7 +427,7 @@ static void emit_plain(struct emit *e, const struct clip_run *r, GLenum mode, un
  * (e->quads02), but its choice for our draw depends on our draw's vertices (clipping).  When
  * the two differ, the run goes as triangles (0,1,3) (1,2,3) — the host's other split, whose
  * provoking vertex is the quads' own. */
-static void emit_quads(struct emit *e, const struct clip_run *r)
+static void emit_quads(struct emit *e, struct clip_run *r)
 {
     /* Split along 0-2 for the program's draw: nothing of it needs clipping, so nothing of the
      * run does, and the host splits the run the same way. */
@@ -457,7 +456,7 @@ static void emit_quads(struct emit *e, const struct clip_run *r)
     clip_emit(e->c, &e->x->emitter, GL_TRIANGLES, e->x->tri, 6 * nq, e->attrs);
 }
 
-static void emit_run(struct emit *e, const struct clip_run *r)
+static void emit_run(struct emit *e, struct clip_run *r)
 {
     if (!r->n)
         return;
@@ -472,7 +471,7 @@ static void emit_run(struct emit *e, const struct clip_run *r)
 }
 
 static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
-                     const struct clip_build *b, const struct host_state *hs, unsigned attrs,
+                     struct clip_build *b, const struct host_state *hs, unsigned attrs,
                      bool quads02, const struct cs_emu_vertex *last, bool keep)
 {
     const struct cs_host *h = c->host;
