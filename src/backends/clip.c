@@ -57,6 +57,7 @@ struct clip_ctx {
     uint32_t *rep;                 /* per vertex: the earlier vertex with the same inputs */
     bool rep_valid;                /* rep is this draw's (vertex_coords found the repeats) */
     unsigned *uniq;                /* the vertices computed (vertex_coords) */
+    size_t nuniq;
     struct cs_emu_vertex *tri;     /* quads runs re-split as triangles */
     size_t cap_tri;
     struct cs_emu_vertex *wv;
@@ -628,6 +629,7 @@ static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
     }
     coords_of(p, x, g, wv, x->uniq, nuniq);
     x->rep_valid = true;
+    x->nuniq = nuniq;
     for (size_t i = 0; i < g->n; i++) {
         size_t r = x->rep[i];
         if (r == i)
@@ -742,15 +744,19 @@ static bool polygon_mode(GLenum mode)
 }
 
 /* Normalized device x, y of every vertex (NaN behind the eye), for the primitives' facing:
- * only the order of the runs depends on it, so float is enough. */
-static void device_xy(const struct clip_window *w, const struct cs_emu_vertex *v, size_t n,
-                      float *out)
+ * only the order of the runs depends on it, so float is enough.  When vertex_coords found the
+ * repeats, each is computed once (a repeat has its representative's position bit for bit). */
+static void device_xy(const struct clip_window *w, const struct clip_ctx *x,
+                      const struct cs_emu_vertex *v, size_t n, float *xy)
 {
     float m[16];
     for (int i = 0; i < 16; i++)
         m[i] = (float)w->mvp[i];
-    for (size_t i = 0; i < n; i++, out += 2) {
+    size_t count = x->rep_valid ? x->nuniq : n;
+    for (size_t k = 0; k < count; k++) {
+        size_t i = x->rep_valid ? x->uniq[k] : k;
         const GLfloat *o = v[i].pos;
+        float *out = xy + 2 * i;
         float c[3];
         for (int r = 0; r < 2; r++)
             c[r] = m[r] * o[0] + m[4 + r] * o[1] + m[8 + r] * o[2] + m[12 + r] * o[3];
@@ -762,6 +768,10 @@ static void device_xy(const struct clip_window *w, const struct cs_emu_vertex *v
             out[0] = out[1] = NAN;
         }
     }
+    if (x->rep_valid)
+        for (size_t i = 0; i < n; i++)
+            if (x->rep[i] != i)
+                memcpy(xy + 2 * i, xy + 2 * x->rep[i], 2 * sizeof *xy);
 }
 
 /* Coordinates, classes, CPU colours and the runs of a draw not in the cache.  Returns whether
@@ -790,7 +800,7 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     /* Only in polygon mode FILL: in LINE and POINT modes neighbours draw their shared edges
      * and vertices at equal depths, where the order decides. */
     if (!b->ordered && !b->edge_flags && polygon_mode(g->mode)) {
-        device_xy(&win, g->v, g->n, x->win);
+        device_xy(&win, x, g->v, g->n, x->win);
         d.win = x->win;
         d.front_ccw = hs->front_ccw;
     }
