@@ -112,6 +112,7 @@ void clip_build_free(struct clip_build *b)
     free(b->gen_win);
     free(b->used);
     free(b->memo);
+    free(b->edge_memo);
     clip_split_free(&b->split);
     memset(b, 0, sizeof *b);
 }
@@ -563,12 +564,20 @@ static bool edge_window(const struct clip_window *w, const float *pa, const floa
     return to_window(w, p, out);
 }
 
+static void set_edge_u(struct clip_recipe *r, double u)
+{
+    r->u = u;
+    r->w[0] = r->w[1] = r->w[2] = 0;
+    r->w[r->a] = 1 - u;
+    r->w[r->b] = u;
+}
+
 /* Points pt[0..n-1] (by u) on the edge pa-pb, moved along it where no sliver holds a pixel
  * centre.  Only the part of the edge inside the view volume is drawn (visible_part): a point
  * outside it is the host's to clip, and the slivers run from where the host cuts the edge
  * (regress/clip-edge-point-zclipped, seed 5070: a vertex beyond the far plane). */
 static void place_on_edge(const struct clip_window *w, const float *pa, const float *pb,
-                          struct clip_recipe **pt, size_t n)
+                          struct clip_recipe **pt, size_t n, unsigned *moved)
 {
     double A[2], B[2], lo, hi;
     if (!visible_part(w, pa, pb, &lo, &hi, A, B))
@@ -599,10 +608,8 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
                 break;
             }
         }
-        pt[k]->u = best;
-        pt[k]->w[0] = pt[k]->w[1] = pt[k]->w[2] = 0;
-        pt[k]->w[pt[k]->a] = 1 - best;
-        pt[k]->w[pt[k]->b] = best;
+        set_edge_u(pt[k], best);
+        *moved |= 1u << k;
         prev_u = best;
         if (found) {                      /* P is the window position of best */
             prev[0] = P[0];
@@ -611,6 +618,64 @@ static void place_on_edge(const struct clip_window *w, const float *pa, const fl
             return;
         }
     }
+}
+
+/* The placement of an edge's points depends on the edge's endpoints and the points' u only
+ * (and the draw's window): a triangle's neighbour across the edge, split as well, places the
+ * same points on it, and takes the result kept by the first (per draw, direct-mapped; bit for
+ * bit the same inputs, so the same outputs: `moved`, bit k, says which point was moved). */
+struct clip_edge_memo {
+    uint32_t stamp;
+    unsigned char n, moved;
+    float pa[4], pb[4];
+    double in[CLIP_EDGE_MEMO_POINTS], out[CLIP_EDGE_MEMO_POINTS];
+};
+
+static uint32_t edge_hash(const float *pa, const float *pb, struct clip_recipe *const *pt, size_t n)
+{
+    uint64_t h = n;
+    uint32_t w[8];
+    memcpy(w, pa, 4 * sizeof *w);
+    memcpy(w + 4, pb, 4 * sizeof *w);
+    for (int k = 0; k < 8; k++)
+        h = (h ^ w[k]) * UINT64_C(0x9e3779b97f4a7c15);
+    for (size_t k = 0; k < n; k++) {
+        uint64_t u;
+        memcpy(&u, &pt[k]->u, sizeof u);
+        h = (h ^ u) * UINT64_C(0x9e3779b97f4a7c15);
+    }
+    return (uint32_t)(h >> (64 - CLIP_EDGE_MEMO_BITS));
+}
+
+static void place_on_edge_memo(struct clip_build *b, const struct clip_window *w, const float *pa,
+                               const float *pb, struct clip_recipe **pt, size_t n)
+{
+    unsigned moved = 0;
+    if (n > CLIP_EDGE_MEMO_POINTS || !b->edge_memo) {
+        place_on_edge(w, pa, pb, pt, n, &moved);
+        return;
+    }
+    struct clip_edge_memo *m = &b->edge_memo[edge_hash(pa, pb, pt, n)];
+    bool hit = m->stamp == b->edge_stamp && m->n == n && !memcmp(m->pa, pa, sizeof m->pa) &&
+               !memcmp(m->pb, pb, sizeof m->pb);
+    for (size_t k = 0; k < n && hit; k++)
+        hit = !memcmp(&m->in[k], &pt[k]->u, sizeof m->in[k]);
+    if (hit) {
+        for (size_t k = 0; k < n; k++)
+            if (m->moved & (1u << k))
+                set_edge_u(pt[k], m->out[k]);
+        return;
+    }
+    m->stamp = b->edge_stamp;
+    m->n = (unsigned char)n;
+    memcpy(m->pa, pa, sizeof m->pa);
+    memcpy(m->pb, pb, sizeof m->pb);
+    for (size_t k = 0; k < n; k++)
+        m->in[k] = pt[k]->u;
+    place_on_edge(w, pa, pb, pt, n, &moved);
+    m->moved = (unsigned char)moved;
+    for (size_t k = 0; k < n; k++)
+        m->out[k] = pt[k]->u;
 }
 
 /* Every point of the pieces on the triangle's own edges, edge by edge in canonical order.
@@ -647,7 +712,7 @@ static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, c
                     q[j - 1] = t;
                 }
             if (m)
-                place_on_edge(d->window, d->v[tri[a]].pos, d->v[tri[e]].pos, q, m);
+                place_on_edge_memo(b, d->window, d->v[tri[a]].pos, d->v[tri[e]].pos, q, m);
         }
     return true;
 }
@@ -1278,6 +1343,12 @@ bool clip_build_run(struct clip_build *b, const struct clip_draw *d)
     b->last = NULL;
     b->facing = 1;
     b->memo_live = false;
+    if (d->window && !b->edge_memo)
+        b->edge_memo = calloc((size_t)1 << CLIP_EDGE_MEMO_BITS, sizeof *b->edge_memo);
+    if (b->edge_memo && ++b->edge_stamp == 0) {
+        memset(b->edge_memo, 0, ((size_t)1 << CLIP_EDGE_MEMO_BITS) * sizeof *b->edge_memo);
+        b->edge_stamp = 1;
+    }
     if (b->nunits == 1 && d->rep && d->n <= UINT32_MAX) {
         size_t cap = b->cap_memo;
         if (grow((void **)&b->memo, &cap, d->n, sizeof *b->memo)) {

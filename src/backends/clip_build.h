@@ -34,6 +34,10 @@
 struct clip_packed;
 struct clip_memo;
 struct clip_corner_win;
+struct clip_edge_memo;
+
+#define CLIP_EDGE_MEMO_BITS 11            /* 2048 edges */
+#define CLIP_EDGE_MEMO_POINTS 4           /* edges with more points are placed every time */
 
 enum clip_kind { CLIP_HOST, CLIP_CPU };
 
@@ -90,6 +94,8 @@ struct clip_build {
     size_t cap_memo;
     uint32_t memo_stamp;              /* memo[i] is this draw's when memo[i].stamp == memo_stamp */
     bool memo_live;                   /* during clip_build_run with one cube unit and rep */
+    struct clip_edge_memo *edge_memo; /* placed edge points, by edge (clip_build.c) */
+    uint32_t edge_stamp;              /* edge_memo[i] is this draw's when its stamp is */
 };
 
 /** The draw being built. */
