@@ -564,6 +564,18 @@ static inline uint32_t differ_words(const void *a, const void *b, size_t nwords)
     return d;
 }
 
+static inline uint64_t differ_dwords(const void *a, const void *b, size_t n)
+{
+    uint64_t d = 0;
+    for (size_t k = 0; k < n; k++) {
+        uint64_t x, y;
+        memcpy(&x, (const char *)a + 8 * k, sizeof x);
+        memcpy(&y, (const char *)b + 8 * k, sizeof y);
+        d |= x ^ y;
+    }
+    return d;
+}
+
 /* Bit for bit (as memcmp: -0 and 0 differ, a NaN equals its own bits), without a call. */
 static bool same_inputs(const struct cs_emu_vertex *a, const struct cs_emu_vertex *b,
                         unsigned units)
@@ -571,20 +583,23 @@ static bool same_inputs(const struct cs_emu_vertex *a, const struct cs_emu_verte
     _Static_assert(offsetof(struct cs_emu_vertex, normal) == 4 * sizeof(float) &&
                    offsetof(struct cs_emu_vertex, color) == 7 * sizeof(float),
                    "position and normal lead the record");
-    uint32_t d = differ_words(a, b, 7);
+    uint64_t d = differ_dwords(a, b, 3) | differ_words((const float *)a + 6, (const float *)b + 6, 1);
     for (unsigned u = 0; units >> u; u++)
         if (units & (1u << u))
-            d |= differ_words(a->tex[u], b->tex[u], 4);
+            d |= differ_dwords(a->tex[u], b->tex[u], 2);
     return d == 0;
 }
 
+/* Of what same_inputs compares, the position and the normal, 8 bytes at a time (the hash of
+ * equal inputs is equal). */
 static unsigned input_hash(const struct cs_emu_vertex *v)
 {
-    uint32_t w[6];
-    memcpy(w, v->pos, 3 * sizeof *w);
-    memcpy(w + 3, v->normal, 3 * sizeof *w);
-    uint64_t h = 0;
-    for (int k = 0; k < 6; k++)
+    uint64_t w[3];
+    uint32_t last;
+    memcpy(w, v->pos, sizeof w);
+    memcpy(&last, &v->normal[2], sizeof last);
+    uint64_t h = last;
+    for (int k = 0; k < 3; k++)
         h = (h ^ w[k]) * UINT64_C(0x9e3779b97f4a7c15);
     return (unsigned)(h >> (64 - CLIP_SEEN_BITS));
 }

@@ -292,7 +292,7 @@ static void gen_vertex(const struct clip_build *b, const struct clip_draw *d,
             src[k] = (const float *)&d->v[tri[k]];
         size_t lead = d->lead_floats ? d->lead_floats : offsetof(struct cs_emu_vertex, edge) / sizeof(float);
         clip_recipe_apply(rc, src, lead, (float *)o);
-        for (unsigned u = 0; u < CS_EMU_UNITS; u++)
+        for (unsigned u = 0; d->units_used >> u; u++)
             if (d->units_used & (1u << u)) {
                 const float *t[3] = { d->v[tri[0]].tex[u], d->v[tri[1]].tex[u], d->v[tri[2]].tex[u] };
                 clip_recipe_apply(rc, t, 4, o->tex[u]);
