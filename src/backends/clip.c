@@ -883,10 +883,36 @@ static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct 
  * the main thread is done).  The pixels are those of one draw: parts are split only where the
  * host's own draw has no state between primitives (independent primitives), and where
  * regrouping the runs cannot show (see part_prims).  CUBESHIM_CLIP_PARTS=0: one part per
- * draw, no fence (to measure what it buys). */
+ * draw, no fence (to measure what it buys).  CUBESHIM_CLIP_PART_FIRST and
+ * CUBESHIM_CLIP_PART_MAX (vertices, 16 <= first <= max <= 2^20) replace the two sizes, to
+ * measure other schedules: on the loaded 2-core machine 256 and 2048 gave the turning sphere
+ * ~5% less wall time at best (minimum over interleaved runs; medians undecided) for ~4% more
+ * main-thread instructions (more host draws): not decided. */
 #define CLIP_PART_FIRST 512
 #define CLIP_PART_MAX 4096
 #define CLIP_KICK_VERTICES 1024
+
+static size_t part_size_env(const char *name, size_t fallback)
+{
+    const char *e = getenv(name);
+    char *end;
+    unsigned long v = e ? strtoul(e, &end, 10) : 0;
+    return e && *e && !*end && v >= 16 && v <= (1ul << 20) ? (size_t)v : fallback;
+}
+
+/* The first and the largest part's vertices. */
+static void part_sizes(size_t *first, size_t *max)
+{
+    static size_t f, m;                   /* 0: not read yet */
+    if (!f) {
+        size_t ff = part_size_env("CUBESHIM_CLIP_PART_FIRST", CLIP_PART_FIRST);
+        size_t mm = part_size_env("CUBESHIM_CLIP_PART_MAX", CLIP_PART_MAX);
+        m = mm >= ff ? mm : ff;
+        f = ff;
+    }
+    *first = f;
+    *max = m;
+}
 
 /* The vertices of one primitive of a draw that may go in parts, or 0. */
 static unsigned part_prims(const struct cs_emu_prims *g, const struct clip_build *b)
@@ -902,22 +928,29 @@ static unsigned part_prims(const struct cs_emu_prims *g, const struct clip_build
     unsigned per = g->mode == GL_TRIANGLES && (fill || b->ordered) ? 3 :
                    g->mode == GL_QUADS && (fill || b->ordered) ? 4 :
                    g->mode == GL_LINES && b->ordered ? 2 : g->mode == GL_POINTS && b->ordered ? 1 : 0;
-    return parts && g->n >= 4 * CLIP_PART_FIRST ? per : 0;
+    size_t first, max;
+    part_sizes(&first, &max);
+    return parts && g->n >= 4 * first ? per : 0;
 }
 
-/* The length of part k starting at vertex `at`: whole primitives, doubling from
- * CLIP_PART_FIRST up to CLIP_PART_MAX and halving again towards the end (what is rasterized
- * after the main thread is done is the last part), a short rest joining the part before it. */
+/* The length of part k starting at vertex `at`: whole primitives, doubling from the first
+ * part's size (CLIP_PART_FIRST) up to the largest (CLIP_PART_MAX) and halving again towards
+ * the end (what is rasterized after the main thread is done is the last part), a short rest
+ * joining the part before it. */
 static size_t part_length(const struct cs_emu_prims *g, unsigned per, size_t at, unsigned k)
 {
+    size_t first, max;
+    part_sizes(&first, &max);
     size_t left = g->n - at;
-    size_t want = k < 4 ? (size_t)CLIP_PART_FIRST << k : CLIP_PART_MAX;
-    if (want > CLIP_PART_MAX)
-        want = CLIP_PART_MAX;
-    if (want > left / 2 && left / 2 >= 2 * CLIP_PART_FIRST)
+    size_t want = first;
+    for (unsigned i = 0; i < k && want < max; i++)
+        want *= 2;
+    if (want > max)
+        want = max;
+    if (want > left / 2 && left / 2 >= 2 * first)
         want = left / 2;
     want -= want % per;
-    return left < want + CLIP_PART_FIRST ? left : want;
+    return left < want + first ? left : want;
 }
 
 static void kick(struct cs_context *c, struct clip_ctx *x, size_t n, bool now)
