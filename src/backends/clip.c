@@ -57,6 +57,7 @@ struct clip_ctx {
     uint32_t *rep;                 /* per vertex: the earlier vertex with the same inputs */
     bool rep_valid;                /* rep is this draw's (vertex_coords found the repeats) */
     unsigned *uniq;                /* the vertices computed (vertex_coords) */
+    size_t nuniq;
     struct cs_emu_vertex *tri;     /* quads runs re-split as triangles */
     size_t cap_tri;
     struct cs_emu_vertex *wv;
@@ -405,19 +406,18 @@ static void emit_two_sided(struct emit *e, const struct clip_run *r)
         h->glDisable(GL_CULL_FACE);
 }
 
-/* Run r as it is (its strips as one multi-draw), packed once and kept when it is a cache
- * entry's (drawn again frame after frame: no packing then). */
-static void emit_plain(struct emit *e, const struct clip_run *r, GLenum mode, unsigned attrs)
+/* Run r as it is (its strips as one multi-draw), packed once and kept in r when it is a
+ * cache entry's (drawn again frame after frame: no packing then; the entry frees it). */
+static void emit_plain(struct emit *e, struct clip_run *r, GLenum mode, unsigned attrs)
 {
     const GLint *first = r->nstrip ? r->first : NULL;
     size_t nprim = r->nstrip ? r->nstrip : 1;
     if (e->keep) {
-        struct clip_run *k = (struct clip_run *)r;        /* the cache's own, see clip_cache_find */
-        if (!k->packed)
-            k->packed = calloc(1, sizeof *k->packed);
-        if (k->packed && ((k->packed->buf && k->packed->attrs == attrs) ||
-                          clip_emit_pack(e->c, k->packed, r->v, r->n, attrs))) {
-            clip_emit_packed(e->c, &e->x->emitter, mode, k->packed, r->n, first, r->count, nprim);
+        if (!r->packed)
+            r->packed = calloc(1, sizeof *r->packed);
+        if (r->packed && ((r->packed->buf && r->packed->attrs == attrs) ||
+                          clip_emit_pack(e->c, r->packed, r->v, r->n, attrs))) {
+            clip_emit_packed(e->c, &e->x->emitter, mode, r->packed, r->n, first, r->count, nprim);
             return;
         }
     }
@@ -428,7 +428,7 @@ static void emit_plain(struct emit *e, const struct clip_run *r, GLenum mode, un
  * (e->quads02), but its choice for our draw depends on our draw's vertices (clipping).  When
  * the two differ, the run goes as triangles (0,1,3) (1,2,3) — the host's other split, whose
  * provoking vertex is the quads' own. */
-static void emit_quads(struct emit *e, const struct clip_run *r)
+static void emit_quads(struct emit *e, struct clip_run *r)
 {
     /* Split along 0-2 for the program's draw: nothing of it needs clipping, so nothing of the
      * run does, and the host splits the run the same way. */
@@ -457,7 +457,7 @@ static void emit_quads(struct emit *e, const struct clip_run *r)
     clip_emit(e->c, &e->x->emitter, GL_TRIANGLES, e->x->tri, 6 * nq, e->attrs);
 }
 
-static void emit_run(struct emit *e, const struct clip_run *r)
+static void emit_run(struct emit *e, struct clip_run *r)
 {
     if (!r->n)
         return;
@@ -472,7 +472,7 @@ static void emit_run(struct emit *e, const struct clip_run *r)
 }
 
 static void emit_all(struct cs_context *c, const struct cs_emu_plan *p, struct clip_ctx *x,
-                     const struct clip_build *b, const struct host_state *hs, unsigned attrs,
+                     struct clip_build *b, const struct host_state *hs, unsigned attrs,
                      bool quads02, const struct cs_emu_vertex *last, bool keep)
 {
     const struct cs_host *h = c->host;
@@ -564,6 +564,18 @@ static inline uint32_t differ_words(const void *a, const void *b, size_t nwords)
     return d;
 }
 
+static inline uint64_t differ_dwords(const void *a, const void *b, size_t n)
+{
+    uint64_t d = 0;
+    for (size_t k = 0; k < n; k++) {
+        uint64_t x, y;
+        memcpy(&x, (const char *)a + 8 * k, sizeof x);
+        memcpy(&y, (const char *)b + 8 * k, sizeof y);
+        d |= x ^ y;
+    }
+    return d;
+}
+
 /* Bit for bit (as memcmp: -0 and 0 differ, a NaN equals its own bits), without a call. */
 static bool same_inputs(const struct cs_emu_vertex *a, const struct cs_emu_vertex *b,
                         unsigned units)
@@ -571,20 +583,23 @@ static bool same_inputs(const struct cs_emu_vertex *a, const struct cs_emu_verte
     _Static_assert(offsetof(struct cs_emu_vertex, normal) == 4 * sizeof(float) &&
                    offsetof(struct cs_emu_vertex, color) == 7 * sizeof(float),
                    "position and normal lead the record");
-    uint32_t d = differ_words(a, b, 7);
+    uint64_t d = differ_dwords(a, b, 3) | differ_words((const float *)a + 6, (const float *)b + 6, 1);
     for (unsigned u = 0; units >> u; u++)
         if (units & (1u << u))
-            d |= differ_words(a->tex[u], b->tex[u], 4);
+            d |= differ_dwords(a->tex[u], b->tex[u], 2);
     return d == 0;
 }
 
+/* Of what same_inputs compares, the position and the normal, 8 bytes at a time (the hash of
+ * equal inputs is equal). */
 static unsigned input_hash(const struct cs_emu_vertex *v)
 {
-    uint32_t w[6];
-    memcpy(w, v->pos, 3 * sizeof *w);
-    memcpy(w + 3, v->normal, 3 * sizeof *w);
-    uint64_t h = 0;
-    for (int k = 0; k < 6; k++)
+    uint64_t w[3];
+    uint32_t last;
+    memcpy(w, v->pos, sizeof w);
+    memcpy(&last, &v->normal[2], sizeof last);
+    uint64_t h = last;
+    for (int k = 0; k < 3; k++)
         h = (h ^ w[k]) * UINT64_C(0x9e3779b97f4a7c15);
     return (unsigned)(h >> (64 - CLIP_SEEN_BITS));
 }
@@ -629,6 +644,7 @@ static void vertex_coords(const struct cs_emu_plan *p, struct clip_ctx *x,
     }
     coords_of(p, x, g, wv, x->uniq, nuniq);
     x->rep_valid = true;
+    x->nuniq = nuniq;
     for (size_t i = 0; i < g->n; i++) {
         size_t r = x->rep[i];
         if (r == i)
@@ -743,15 +759,19 @@ static bool polygon_mode(GLenum mode)
 }
 
 /* Normalized device x, y of every vertex (NaN behind the eye), for the primitives' facing:
- * only the order of the runs depends on it, so float is enough. */
-static void device_xy(const struct clip_window *w, const struct cs_emu_vertex *v, size_t n,
-                      float *out)
+ * only the order of the runs depends on it, so float is enough.  When vertex_coords found the
+ * repeats, each is computed once (a repeat has its representative's position bit for bit). */
+static void device_xy(const struct clip_window *w, const struct clip_ctx *x,
+                      const struct cs_emu_vertex *v, size_t n, float *xy)
 {
     float m[16];
     for (int i = 0; i < 16; i++)
         m[i] = (float)w->mvp[i];
-    for (size_t i = 0; i < n; i++, out += 2) {
+    size_t count = x->rep_valid ? x->nuniq : n;
+    for (size_t k = 0; k < count; k++) {
+        size_t i = x->rep_valid ? x->uniq[k] : k;
         const GLfloat *o = v[i].pos;
+        float *out = xy + 2 * i;
         float c[3];
         for (int r = 0; r < 2; r++)
             c[r] = m[r] * o[0] + m[4 + r] * o[1] + m[8 + r] * o[2] + m[12 + r] * o[3];
@@ -763,6 +783,10 @@ static void device_xy(const struct clip_window *w, const struct cs_emu_vertex *v
             out[0] = out[1] = NAN;
         }
     }
+    if (x->rep_valid)
+        for (size_t i = 0; i < n; i++)
+            if (x->rep[i] != i)
+                memcpy(xy + 2 * i, xy + 2 * x->rep[i], 2 * sizeof *xy);
 }
 
 /* Coordinates, classes, CPU colours and the runs of a draw not in the cache.  Returns whether
@@ -791,7 +815,7 @@ static bool build(struct cs_context *c, const struct cs_emu_plan *p, struct clip
     /* Only in polygon mode FILL: in LINE and POINT modes neighbours draw their shared edges
      * and vertices at equal depths, where the order decides. */
     if (!b->ordered && !b->edge_flags && polygon_mode(g->mode)) {
-        device_xy(&win, g->v, g->n, x->win);
+        device_xy(&win, x, g->v, g->n, x->win);
         d.win = x->win;
         d.front_ccw = hs->front_ccw;
     }
@@ -859,10 +883,36 @@ static void draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct 
  * the main thread is done).  The pixels are those of one draw: parts are split only where the
  * host's own draw has no state between primitives (independent primitives), and where
  * regrouping the runs cannot show (see part_prims).  CUBESHIM_CLIP_PARTS=0: one part per
- * draw, no fence (to measure what it buys). */
+ * draw, no fence (to measure what it buys).  CUBESHIM_CLIP_PART_FIRST and
+ * CUBESHIM_CLIP_PART_MAX (vertices, 16 <= first <= max <= 2^20) replace the two sizes, to
+ * measure other schedules: on the loaded 2-core machine 256 and 2048 gave the turning sphere
+ * ~5% less wall time at best (minimum over interleaved runs; medians undecided) for ~4% more
+ * main-thread instructions (more host draws): not decided. */
 #define CLIP_PART_FIRST 512
 #define CLIP_PART_MAX 4096
 #define CLIP_KICK_VERTICES 1024
+
+static size_t part_size_env(const char *name, size_t fallback)
+{
+    const char *e = getenv(name);
+    char *end;
+    unsigned long v = e ? strtoul(e, &end, 10) : 0;
+    return e && *e && !*end && v >= 16 && v <= (1ul << 20) ? (size_t)v : fallback;
+}
+
+/* The first and the largest part's vertices. */
+static void part_sizes(size_t *first, size_t *max)
+{
+    static size_t f, m;                   /* 0: not read yet */
+    if (!f) {
+        size_t ff = part_size_env("CUBESHIM_CLIP_PART_FIRST", CLIP_PART_FIRST);
+        size_t mm = part_size_env("CUBESHIM_CLIP_PART_MAX", CLIP_PART_MAX);
+        m = mm >= ff ? mm : ff;
+        f = ff;
+    }
+    *first = f;
+    *max = m;
+}
 
 /* The vertices of one primitive of a draw that may go in parts, or 0. */
 static unsigned part_prims(const struct cs_emu_prims *g, const struct clip_build *b)
@@ -878,22 +928,29 @@ static unsigned part_prims(const struct cs_emu_prims *g, const struct clip_build
     unsigned per = g->mode == GL_TRIANGLES && (fill || b->ordered) ? 3 :
                    g->mode == GL_QUADS && (fill || b->ordered) ? 4 :
                    g->mode == GL_LINES && b->ordered ? 2 : g->mode == GL_POINTS && b->ordered ? 1 : 0;
-    return parts && g->n >= 4 * CLIP_PART_FIRST ? per : 0;
+    size_t first, max;
+    part_sizes(&first, &max);
+    return parts && g->n >= 4 * first ? per : 0;
 }
 
-/* The length of part k starting at vertex `at`: whole primitives, doubling from
- * CLIP_PART_FIRST up to CLIP_PART_MAX and halving again towards the end (what is rasterized
- * after the main thread is done is the last part), a short rest joining the part before it. */
+/* The length of part k starting at vertex `at`: whole primitives, doubling from the first
+ * part's size (CLIP_PART_FIRST) up to the largest (CLIP_PART_MAX) and halving again towards
+ * the end (what is rasterized after the main thread is done is the last part), a short rest
+ * joining the part before it. */
 static size_t part_length(const struct cs_emu_prims *g, unsigned per, size_t at, unsigned k)
 {
+    size_t first, max;
+    part_sizes(&first, &max);
     size_t left = g->n - at;
-    size_t want = k < 4 ? (size_t)CLIP_PART_FIRST << k : CLIP_PART_MAX;
-    if (want > CLIP_PART_MAX)
-        want = CLIP_PART_MAX;
-    if (want > left / 2 && left / 2 >= 2 * CLIP_PART_FIRST)
+    size_t want = first;
+    for (unsigned i = 0; i < k && want < max; i++)
+        want *= 2;
+    if (want > max)
+        want = max;
+    if (want > left / 2 && left / 2 >= 2 * first)
         want = left / 2;
     want -= want % per;
-    return left < want + CLIP_PART_FIRST ? left : want;
+    return left < want + first ? left : want;
 }
 
 static void kick(struct cs_context *c, struct clip_ctx *x, size_t n, bool now)

@@ -109,8 +109,10 @@ void clip_build_free(struct clip_build *b)
     }
     free(b->pool);
     free(b->gen);
+    free(b->gen_win);
     free(b->used);
     free(b->memo);
+    free(b->edge_memo);
     clip_split_free(&b->split);
     memset(b, 0, sizeof *b);
 }
@@ -290,7 +292,7 @@ static void gen_vertex(const struct clip_build *b, const struct clip_draw *d,
             src[k] = (const float *)&d->v[tri[k]];
         size_t lead = d->lead_floats ? d->lead_floats : offsetof(struct cs_emu_vertex, edge) / sizeof(float);
         clip_recipe_apply(rc, src, lead, (float *)o);
-        for (unsigned u = 0; u < CS_EMU_UNITS; u++)
+        for (unsigned u = 0; d->units_used >> u; u++)
             if (d->units_used & (1u << u)) {
                 const float *t[3] = { d->v[tri[0]].tex[u], d->v[tri[1]].tex[u], d->v[tri[2]].tex[u] };
                 clip_recipe_apply(rc, t, 4, o->tex[u]);
@@ -663,12 +665,20 @@ static bool place_off_edge(const struct clip_window *w, const float *const pos[3
     return false;
 }
 
+static void set_edge_u(struct clip_recipe *r, double u)
+{
+    r->u = u;
+    r->w[0] = r->w[1] = r->w[2] = 0;
+    r->w[r->a] = 1 - u;
+    r->w[r->b] = u;
+}
+
 /* Points pt[0..n-1] (by u) on the edge pa-pb, moved along it where no sliver holds a pixel
  * centre.  Only the part of the edge inside the view volume is drawn (visible_part): a point
  * outside it is the host's to clip, and the slivers run from where the host cuts the edge
  * (regress/clip-edge-point-zclipped, seed 5070: a vertex beyond the far plane). */
 static void place_on_edge(const struct clip_window *w, const float *const pos[3],
-                          struct clip_recipe **pt, size_t n)
+                          struct clip_recipe **pt, size_t n, unsigned *moved, bool *off)
 {
     const float *pa = pos[pt[0]->a], *pb = pos[pt[0]->b];
     double A[2], B[2], lo, hi;
@@ -705,14 +715,13 @@ static void place_on_edge(const struct clip_window *w, const float *const pos[3]
             if (k + 1 < n && pt[k + 1]->u < hi)
                 edge_window(w, pa, pb, pt[k + 1]->u, N);
             if (place_off_edge(w, pos, A, B, prev, P, N, reach, pt[k])) {
+                *off = true;              /* weights of all three vertices: not the edge's */
                 prev_u = u0;
                 continue;                 /* prev is the point's window position */
             }
         }
-        pt[k]->u = best;
-        pt[k]->w[0] = pt[k]->w[1] = pt[k]->w[2] = 0;
-        pt[k]->w[pt[k]->a] = 1 - best;
-        pt[k]->w[pt[k]->b] = best;
+        set_edge_u(pt[k], best);
+        *moved |= 1u << k;
         prev_u = best;
         if (found) {                      /* P is the window position of best */
             prev[0] = P[0];
@@ -721,6 +730,70 @@ static void place_on_edge(const struct clip_window *w, const float *const pos[3]
             return;
         }
     }
+}
+
+/* The placement of an edge's points depends on the edge's endpoints and the points' u only
+ * (and the draw's window): a triangle's neighbour across the edge, split as well, places the
+ * same points on it, and takes the result kept by the first (per draw, direct-mapped; bit for
+ * bit the same inputs, so the same outputs: `moved`, bit k, says which point was moved). */
+struct clip_edge_memo {
+    uint32_t stamp;
+    unsigned char n, moved;
+    float pa[4], pb[4];
+    double in[CLIP_EDGE_MEMO_POINTS], out[CLIP_EDGE_MEMO_POINTS];
+};
+
+static uint32_t edge_hash(const float *pa, const float *pb, struct clip_recipe *const *pt, size_t n)
+{
+    uint64_t h = n;
+    uint32_t w[8];
+    memcpy(w, pa, 4 * sizeof *w);
+    memcpy(w + 4, pb, 4 * sizeof *w);
+    for (int k = 0; k < 8; k++)
+        h = (h ^ w[k]) * UINT64_C(0x9e3779b97f4a7c15);
+    for (size_t k = 0; k < n; k++) {
+        uint64_t u;
+        memcpy(&u, &pt[k]->u, sizeof u);
+        h = (h ^ u) * UINT64_C(0x9e3779b97f4a7c15);
+    }
+    return (uint32_t)(h >> (64 - CLIP_EDGE_MEMO_BITS));
+}
+
+static void place_on_edge_memo(struct clip_build *b, const struct clip_window *w,
+                               const float *const pos[3], struct clip_recipe **pt, size_t n)
+{
+    unsigned moved = 0;
+    bool off = false;
+    const float *pa = pos[pt[0]->a], *pb = pos[pt[0]->b];
+    if (n > CLIP_EDGE_MEMO_POINTS || !b->edge_memo) {
+        place_on_edge(w, pos, pt, n, &moved, &off);
+        return;
+    }
+    struct clip_edge_memo *m = &b->edge_memo[edge_hash(pa, pb, pt, n)];
+    bool hit = m->stamp == b->edge_stamp && m->n == n && !memcmp(m->pa, pa, sizeof m->pa) &&
+               !memcmp(m->pb, pb, sizeof m->pb);
+    for (size_t k = 0; k < n && hit; k++)
+        hit = !memcmp(&m->in[k], &pt[k]->u, sizeof m->in[k]);
+    if (hit) {
+        for (size_t k = 0; k < n; k++)
+            if (m->moved & (1u << k))
+                set_edge_u(pt[k], m->out[k]);
+        return;
+    }
+    m->stamp = b->edge_stamp;
+    m->n = (unsigned char)n;
+    memcpy(m->pa, pa, sizeof m->pa);
+    memcpy(m->pb, pb, sizeof m->pb);
+    for (size_t k = 0; k < n; k++)
+        m->in[k] = pt[k]->u;
+    place_on_edge(w, pos, pt, n, &moved, &off);
+    if (off) {                            /* a point placed off the edge (place_off_edge) has */
+        m->stamp = b->edge_stamp - 1;     /* weights of this triangle's third vertex: not kept; */
+        return;                           /* the neighbour finds the same grid point itself */
+    }
+    m->moved = (unsigned char)moved;
+    for (size_t k = 0; k < n; k++)
+        m->out[k] = pt[k]->u;
 }
 
 /* Every point of the pieces on the triangle's own edges, edge by edge in canonical order.
@@ -758,9 +831,24 @@ static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, c
                     q[j - 1] = t;
                 }
             if (m)
-                place_on_edge(d->window, pos, q, m);
+                place_on_edge_memo(b, d->window, pos, q, m);
         }
     return true;
+}
+
+/* A piece corner's window position for zero_area, computed once per piece (a corner is in
+ * several fan triangles): state 0 not yet, 1 in *p, 2 outside the view volume. */
+struct clip_corner_win {
+    double p[2];
+    unsigned char state;
+};
+
+static bool corner_window(const struct clip_window *w, const struct cs_emu_vertex *v,
+                          struct clip_corner_win *cw)
+{
+    if (!cw->state)
+        cw->state = to_window(w, v->pos, cw->p) ? 1 : 2;
+    return cw->state == 1;
 }
 
 /* A fan triangle of a piece with two equal positions (several corners of a piece at the point
@@ -770,11 +858,12 @@ static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, c
  * positions coincide is not drawn at all (softpipe draws it; 6 or 12 vertices draw it;
  * regress/clip-degenerate-pieces-coverage).  In LINE and POINT modes they are kept. */
 static bool zero_area(const struct clip_build *b, const struct clip_window *w,
-                      const struct cs_emu_vertex *p, const struct cs_emu_vertex *q,
-                      const struct cs_emu_vertex *r)
+                      const struct cs_emu_vertex *gv, struct clip_corner_win *cw, unsigned i,
+                      unsigned j, unsigned k)
 {
     if (b->edge_flags || b->point_mode)
         return false;
+    const struct cs_emu_vertex *p = &gv[i], *q = &gv[j], *r = &gv[k];
     if (!memcmp(p->pos, q->pos, sizeof p->pos) || !memcmp(q->pos, r->pos, sizeof p->pos) ||
         !memcmp(p->pos, r->pos, sizeof p->pos))
         return true;
@@ -783,10 +872,10 @@ static bool zero_area(const struct clip_build *b, const struct clip_window *w,
      * same llvmpipe bug when sent (regress/clip-degenerate-window-pieces, seed 9394: a
      * reflection-mapped glRect lost a piece beside such ones).  A triangle the host clips is
      * kept. */
-    double P[2], Q[2], R[2];
-    if (!w || !to_window(w, p->pos, P) || !to_window(w, q->pos, Q) || !to_window(w, r->pos, R))
+    if (!w || !corner_window(w, p, &cw[i]) || !corner_window(w, q, &cw[j]) ||
+        !corner_window(w, r, &cw[k]))
         return false;
-    return side(P, Q, R[0], R[1], w->snap) == 0;
+    return side(cw[i].p, cw[j].p, cw[k].p[0], cw[k].p[1], w->snap) == 0;
 }
 
 /* One triangle of a decomposed primitive: tri[0..2] in the host's order, boundary[k] the edge
@@ -845,11 +934,14 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
         /* Each polygon vertex once (the fan repeats them), then the fan from the piece's
          * first vertex: edge k of the polygon is (k, k+1). */
         struct cs_emu_vertex *gv = b->gen, *gb = b->gen + pc->count;
+        if (!grow((void **)&b->gen_win, &b->cap_gen_win, pc->count, sizeof *b->gen_win))
+            return false;
+        memset(b->gen_win, 0, pc->count * sizeof *b->gen_win);
         for (unsigned k = 0; k < pc->count; k++)
             gen_vertex(b, d, r, tri, &s->v[s->poly[pc->first + k]], centre, prov, &gv[k],
                        back ? &gb[k] : NULL);
         for (unsigned k = 1; k + 1 < pc->count; k++) {
-            if (zero_area(b, d->window, &gv[0], &gv[k], &gv[k + 1]))
+            if (zero_area(b, d->window, gv, b->gen_win, 0, k, k + 1))
                 continue;
             unsigned corner[3] = { 0, k, k + 1 };
             for (int j = 0; j < 3; j++) {
@@ -1370,6 +1462,12 @@ bool clip_build_run(struct clip_build *b, const struct clip_draw *d)
     b->last = NULL;
     b->facing = 1;
     b->memo_live = false;
+    if (d->window && !b->edge_memo)
+        b->edge_memo = calloc((size_t)1 << CLIP_EDGE_MEMO_BITS, sizeof *b->edge_memo);
+    if (b->edge_memo && ++b->edge_stamp == 0) {
+        memset(b->edge_memo, 0, ((size_t)1 << CLIP_EDGE_MEMO_BITS) * sizeof *b->edge_memo);
+        b->edge_stamp = 1;
+    }
     if (b->nunits == 1 && d->rep && d->n <= UINT32_MAX) {
         size_t cap = b->cap_memo;
         if (grow((void **)&b->memo, &cap, d->n, sizeof *b->memo)) {

@@ -33,6 +33,11 @@
 
 struct clip_packed;
 struct clip_memo;
+struct clip_corner_win;
+struct clip_edge_memo;
+
+#define CLIP_EDGE_MEMO_BITS 11            /* 2048 edges */
+#define CLIP_EDGE_MEMO_POINTS 4           /* edges with more points are placed every time */
 
 enum clip_kind { CLIP_HOST, CLIP_CPU };
 
@@ -81,12 +86,16 @@ struct clip_build {
     struct clip_split split;
     struct cs_emu_vertex *gen;        /* a split piece's vertices, generated once each */
     size_t cap_gen;
+    struct clip_corner_win *gen_win;  /* their window positions (zero_area) */
+    size_t cap_gen_win;
     unsigned char *used;              /* per split vertex: a corner of some piece */
     size_t cap_used;
     struct clip_memo *memo;           /* one cube unit: per vertex its last face coordinates */
     size_t cap_memo;
     uint32_t memo_stamp;              /* memo[i] is this draw's when memo[i].stamp == memo_stamp */
     bool memo_live;                   /* during clip_build_run with one cube unit and rep */
+    struct clip_edge_memo *edge_memo; /* placed edge points, by edge (clip_build.c) */
+    uint32_t edge_stamp;              /* edge_memo[i] is this draw's when its stamp is */
 };
 
 /** The draw being built. */
