@@ -550,20 +550,6 @@ static void coords_of(const struct cs_emu_plan *p, struct clip_ctx *x,
     }
 }
 
-/* What those depend on: the position, the normal and the coordinates of the units the layer
- * computes (cs_emu_texcoord's inputs; the plan is the draw's). */
-static inline uint32_t differ_words(const void *a, const void *b, size_t nwords)
-{
-    uint32_t d = 0;
-    for (size_t k = 0; k < nwords; k++) {
-        uint32_t x, y;
-        memcpy(&x, (const char *)a + 4 * k, sizeof x);
-        memcpy(&y, (const char *)b + 4 * k, sizeof y);
-        d |= x ^ y;
-    }
-    return d;
-}
-
 static inline uint64_t differ_dwords(const void *a, const void *b, size_t n)
 {
     uint64_t d = 0;
@@ -576,14 +562,19 @@ static inline uint64_t differ_dwords(const void *a, const void *b, size_t n)
     return d;
 }
 
-/* Bit for bit (as memcmp: -0 and 0 differ, a NaN equals its own bits), without a call. */
+/* What those depend on: the position, the normal and the coordinates of the units the layer
+ * computes (cs_emu_texcoord's inputs; the plan is the draw's).  Bit for bit (as memcmp: -0 and
+ * 0 differ, a NaN equals its own bits), without a call. */
 static bool same_inputs(const struct cs_emu_vertex *a, const struct cs_emu_vertex *b,
                         unsigned units)
 {
     _Static_assert(offsetof(struct cs_emu_vertex, normal) == 4 * sizeof(float) &&
                    offsetof(struct cs_emu_vertex, color) == 7 * sizeof(float),
                    "position and normal lead the record");
-    uint64_t d = differ_dwords(a, b, 3) | differ_words((const float *)a + 6, (const float *)b + 6, 1);
+    uint32_t za, zb;                      /* the normal's z: the 7th float, after 3 dwords */
+    memcpy(&za, &a->normal[2], sizeof za);
+    memcpy(&zb, &b->normal[2], sizeof zb);
+    uint64_t d = differ_dwords(a, b, 3) | (za ^ zb);
     for (unsigned u = 0; units >> u; u++)
         if (units & (1u << u))
             d |= differ_dwords(a->tex[u], b->tex[u], 2);

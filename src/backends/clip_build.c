@@ -673,9 +673,11 @@ static void set_edge_u(struct clip_recipe *r, double u)
     r->w[r->b] = u;
 }
 
-/* Points pt[0..n-1] (by u) on the edge pa-pb, moved along it where no sliver holds a pixel
- * centre.  Only the part of the edge inside the view volume is drawn (visible_part): a point
- * outside it is the host's to clip, and the slivers run from where the host cuts the edge
+/* Points pt[0..n-1] (by u) on the edge pa-pb of the triangle pos (pa = pos[pt[0]->a], pb =
+ * pos[pt[0]->b]), moved along it where no sliver holds a pixel centre (bit k of *moved: point
+ * k was set on the edge), or else off it next to the host's line (place_off_edge: *off).
+ * Only the part of the edge inside the view volume is drawn (visible_part): a point outside
+ * it is the host's to clip, and the slivers run from where the host cuts the edge
  * (regress/clip-edge-point-zclipped, seed 5070: a vertex beyond the far plane). */
 static void place_on_edge(const struct clip_window *w, const float *const pos[3],
                           struct clip_recipe **pt, size_t n, unsigned *moved, bool *off)
@@ -788,9 +790,9 @@ static void place_on_edge_memo(struct clip_build *b, const struct clip_window *w
         m->in[k] = pt[k]->u;
     place_on_edge(w, pos, pt, n, &moved, &off);
     if (off) {                            /* a point placed off the edge (place_off_edge) has */
-        m->stamp = b->edge_stamp - 1;     /* weights of this triangle's third vertex: not kept; */
-        return;                           /* the neighbour finds the same grid point itself */
-    }
+        m->stamp = 0;                     /* weights of this triangle's third vertex: not kept */
+        return;                           /* (stamps start at 1); the neighbour finds the same */
+    }                                     /* grid point itself */
     m->moved = (unsigned char)moved;
     for (size_t k = 0; k < n; k++)
         m->out[k] = pt[k]->u;

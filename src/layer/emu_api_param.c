@@ -206,11 +206,18 @@ struct emu_param_frame {
 
 static void frame_free(struct emu_param_frame *f)
 {
-    for (unsigned i = 0; f && i < f->nhi; i++)
+    if (!f)
+        return;
+    for (unsigned i = 0; i < f->nhi; i++)
         cs_texture_unref(f->hi[i]);
-    if (f)
-        free(f->hi);
+    free(f->hi);
     free(f);
+}
+
+/* The units beyond the shadow's whose cube bindings the layer keeps (cube_hi). */
+static unsigned hi_units(const struct cs_emu_context *e)
+{
+    return e->cube_hi && e->max_units > CS_MAX_UNITS ? e->max_units - CS_MAX_UNITS : 0;
 }
 
 /* Units beyond the shadow's keep their cube bindings in the layer (cube_hi); Mesa's stack
@@ -219,7 +226,7 @@ static void frame_free(struct emu_param_frame *f)
  * empty face succeeded). */
 static bool push_hi_bindings(struct cs_emu_context *e, struct emu_param_frame *f)
 {
-    unsigned nhi = e->cube_hi && e->max_units > CS_MAX_UNITS ? e->max_units - CS_MAX_UNITS : 0;
+    unsigned nhi = hi_units(e);
     if (!nhi)
         return true;
     if (!(f->hi = calloc(nhi, sizeof *f->hi)))
@@ -354,8 +361,7 @@ void emu_cube_params_push(struct cs_context *c, GLbitfield mask)
     if (!(mask & GL_TEXTURE_BIT))
         return;
     unsigned nunits = c->st.nunits < CS_MAX_UNITS ? c->st.nunits : CS_MAX_UNITS;
-    unsigned nhi = e->cube_hi && e->max_units > CS_MAX_UNITS ? e->max_units - CS_MAX_UNITS : 0;
-    struct emu_param_frame *f = calloc(1, sizeof *f + (nunits + nhi) * sizeof f->cube[0]);
+    struct emu_param_frame *f = calloc(1, sizeof *f + (nunits + hi_units(e)) * sizeof f->cube[0]);
     if (!f || !push_hi_bindings(e, f)) {
         frame_free(f);
         emu_oom(c, "glPushAttrib");

@@ -173,10 +173,10 @@ void emu_tex_limits(const struct cs_emu_context *e, struct cs_tex_limits *lim);
 void emu_cube_params_push(struct cs_context *c, GLbitfield mask);
 /** glPopAttrib: restore them from the shadow's newest frame (call before the shadow pops it). */
 void emu_cube_params_pop(struct cs_context *c);
-/** The top frame's saved parameters of cube `from` go to `to` when it is popped. */
-/* The top frame's saved cube bindings of the units beyond the shadow's (NULL: none);
+/** The top frame's saved cube bindings of the units beyond the shadow's (NULL: none);
  * *n of them, entries may be replaced (the frame holds a reference to each). */
 struct cs_texture **emu_cube_params_hi(struct cs_context *c, unsigned *n);
+/** The top frame's saved parameters of cube `from` go to `to` when it is popped. */
 void emu_cube_params_retarget(struct cs_context *c, const struct cs_texture *from,
                               struct cs_texture *to);
 /** Context teardown: free the frames left. */

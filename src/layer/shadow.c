@@ -467,8 +467,8 @@ bool cs_state_push_attrib(struct cs_state *st, GLbitfield mask)
     for (unsigned u = 0; u < CS_MAX_UNITS; u++)
         unit_copy(&f->unit[u], &st->unit[u]);
     /* Bindings of the units beyond the shadow's (names) are pushed too: Mesa saves every
-     * unit's (seed 56539: a cube bound through unit 40 stayed bound after the pop). */
-    free(f->hi_bound);
+     * unit's (seed 56539: a cube bound through unit 40 stayed bound after the pop).  A frame
+     * above the depth holds none: its pop freed it. */
     f->hi_bound = NULL;
     if (st->hi_used && (f->hi_bound = malloc(sizeof st->hi_bound)))
         memcpy(f->hi_bound, st->hi_bound, sizeof st->hi_bound);

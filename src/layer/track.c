@@ -87,10 +87,12 @@ static void exec_bind(struct cs_context *c, const struct cs_op *op)
         if (tex)
             cs_texture_set_target(tex, (enum cs_target)t);
     }
-    if ((!tex || tex->target == t) && active_unit(c))
+    if ((!tex || tex->target == t) && active_unit(c)) {
         cs_state_bind(&c->st, (enum cs_target)t, tex);
-    else if (!tex || tex->target == t)
-        c->st.hi_bound[hi][t] = tex ? op->b : 0, c->st.hi_used = true;
+    } else if (!tex || tex->target == t) {
+        c->st.hi_bound[hi][t] = tex ? op->b : 0;
+        c->st.hi_used = true;
+    }
     pthread_mutex_unlock(&c->share->lock);
 }
 

@@ -12,8 +12,10 @@ ASan must come first in the initial library list.  ASAN_OPTIONS=detect_leaks=0: 
 allocations at exit are not the layer's.  Any AddressSanitizer or UBSan report fails the test.
 """
 import argparse
+import glob
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -78,8 +80,6 @@ def replay_regressions(exe, layer, libasan, src, env):
     difftest-regressions): a use after free there need not crash a plain build (seed 66877's
     glCallLists read freed items and crashed only by luck of the allocator).  All files of a
     backend go to one process; it runs each sequence in a child of its own."""
-    import glob
-    import re
     by_backend = {}
     for path in sorted(glob.glob(os.path.join(src, 'tests', 'difftest', 'regress', '*.seq'))):
         with open(path) as f:
