@@ -553,8 +553,10 @@ static int face_at(const struct clip_ws *w, unsigned unit, const double wsum[3])
     return cs_cube_select_d(d, NULL, NULL);
 }
 
-static uint32_t cell_tuple(const struct clip_split *s, const struct cell *c, int buf,
-                           signed char face[CLIP_MAX_UNITS])
+/* The face tuple of a region on side side[j] of every active plane j whose corners are the
+ * vertices ids[0..n-1] (their weights for face_at, where the sides match no face). */
+static uint32_t tuple_of(const struct clip_split *s, const signed char *side, const unsigned *ids,
+                         unsigned n, signed char face[CLIP_MAX_UNITS])
 {
     const struct clip_ws *w = s->ws;
     uint64_t pos = 0, neg = 0;
@@ -566,7 +568,7 @@ static uint32_t cell_tuple(const struct clip_split *s, const struct cell *c, int
         uint64_t bit = UINT64_C(1) << w->act[j];
         pos &= ~bit;
         neg &= ~bit;
-        if (c->side[j] > 0)
+        if (side[j] > 0)
             pos |= bit;
         else
             neg |= bit;
@@ -576,15 +578,21 @@ static uint32_t cell_tuple(const struct clip_split *s, const struct cell *c, int
         int f = face_of_bits(pos, neg, u);
         if (f < 0) {
             double ws[3] = { 0, 0, 0 };
-            for (unsigned k = 0; k < c->n; k++)
+            for (unsigned k = 0; k < n; k++)
                 for (int i = 0; i < 3; i++)
-                    ws[i] += s->v[w->cv[buf][c->first + k]].w[i] / c->n;
+                    ws[i] += s->v[ids[k]].w[i] / n;
             f = face_at(w, u, ws);
         }
         face[u] = (signed char)f;
         t |= (uint32_t)(f + 1) << (3 * u);
     }
     return t;
+}
+
+static uint32_t cell_tuple(const struct clip_split *s, const struct cell *c, int buf,
+                           signed char face[CLIP_MAX_UNITS])
+{
+    return tuple_of(s, c->side, s->ws->cv[buf] + c->first, c->n, face);
 }
 
 static bool reserve_out(struct clip_split *s, size_t npoly, size_t npiece)
@@ -799,6 +807,121 @@ static bool merge_cells(struct clip_split *s, int buf)
 }
 
 /* ------------------------------------------------------------------------------------------ */
+/* One plane crossed: the arrangement's result, built directly
+ *
+ * Where one face plane alone crosses the triangle (89% of a turning sphere's split triangles)
+ * and the two sides lie in different faces, the arrangement is two cells, the + side then the
+ * - side, each with the triangle's edge points where the plane crosses them, and the cells are
+ * the pieces.  split_one_plane builds exactly those (the same recipes, ids, order and edge
+ * marks; test_clip_split compares the two for every triangle it draws) without the cell
+ * buffers; any other case goes to the arrangement. */
+
+bool clip_split_arrangement_only;
+
+/* One side of the plane: the triangle's corners on that side (or on the plane) and the
+ * points where its edges cross it, as emit_side orders and marks them. */
+static unsigned one_side(const signed char sg[3], const int ev[3], int side, unsigned ids[4],
+                         signed char edges[4])
+{
+    unsigned n = 0;
+    for (int k = 0; k < 3; k++) {
+        int x = (k + 1) % 3, sv = side * sg[k], sx = side * sg[x];
+        if (sv >= 0) {
+            ids[n] = (unsigned)k;
+            edges[n++] = (signed char)(sx >= 0 || sv > 0 ? k : -1);
+        }
+        if (sv * sx < 0) {
+            ids[n] = (unsigned)ev[k];
+            edges[n++] = (signed char)(sv < 0 ? k : -1);
+        }
+    }
+    return n;
+}
+
+/* edge_face_changes for the edge lo-hi that plane p alone crosses (strictly: from lo's side
+ * to hi's): every other plane keeps one side along it, lo's or else hi's, and one that is zero
+ * at both ends counts as either side.  The same decision from the ends' class bits. */
+static bool face_changes_on_edge(const struct clip_ws *w, int lo, int hi, unsigned p,
+                                 unsigned unit)
+{
+    unsigned sh = CLIP_UNIT_PLANES * unit;
+    unsigned lp = (unsigned)(w->cls[lo].pos >> sh) & 63u, ln = (unsigned)(w->cls[lo].neg >> sh) & 63u;
+    unsigned hp = (unsigned)(w->cls[hi].pos >> sh) & 63u, hn = (unsigned)(w->cls[hi].neg >> sh) & 63u;
+    unsigned bp = lp | (hp & ~(lp | ln)), bn = ln | (hn & ~(lp | ln));   /* just before u */
+    unsigned ap = bp, an = bn, zero = 63u & ~(bp | bn);                 /* just after u */
+    if (p / CLIP_UNIT_PLANES == unit) {
+        unsigned bit = 1u << (p % CLIP_UNIT_PLANES);
+        ap = (bp & ~bit) | (hp & bit);
+        an = (bn & ~bit) | (hn & bit);
+    }
+    for (unsigned zp = zero;; zp = (zp - 1) & zero) {   /* every side of the zero planes */
+        unsigned zn = zero & ~zp;
+        if (signs_face[(bp | zp) | (bn | zn) << CLIP_UNIT_PLANES] !=
+            signs_face[(ap | zp) | (an | zn) << CLIP_UNIT_PLANES])
+            return true;
+        if (!zp)
+            return false;
+    }
+}
+
+/* 1: done; 0: the arrangement must do it (s as setup left it); -1: out of memory. */
+static int split_one_plane(struct clip_split *s)
+{
+    struct clip_ws *w = s->ws;
+    unsigned p = w->act[0];
+    signed char sg[3] = { vsg(w, 0)[0], vsg(w, 1)[0], vsg(w, 2)[0] };
+    int ev[3] = { -1, -1, -1 };
+    for (int e = 0; e < 3; e++) {
+        int i = e, j = (e + 1) % 3;
+        if (sg[i] * sg[j] >= 0)
+            continue;                     /* no point on this edge (add_edge_vertices) */
+        /* edge_setup's canonical order and crossing (the ends differ: their sides do) */
+        int c = dir_compare(w->dir[i], w->dir[j], 3 * (size_t)w->nunits);
+        int lo = c <= 0 ? i : j, hi = c <= 0 ? j : i;
+        double a = w->f[lo][p], b = w->f[hi][p], u = a / (a - b);
+        u = u < 0 ? 0 : u > 1 ? 1 : u;
+        bool kept = false;
+        for (unsigned unit = 0; unit < w->nunits && !kept; unit++)
+            kept = face_changes_on_edge(w, lo, hi, p, unit);
+        if (!kept)
+            break;                        /* a point merge_cells may drop */
+        struct clip_recipe r = { .kind = CLIP_V_EDGE, .a = (unsigned char)lo,
+                                 .b = (unsigned char)hi, .u = u };
+        r.w[lo] = 1 - u;
+        r.w[hi] = u;
+        if ((ev[e] = new_vertex(s, &r, e)) < 0)
+            return -1;
+    }
+    unsigned ids[2][4], n[2];
+    signed char edges[2][4], face[2][CLIP_MAX_UNITS];
+    uint32_t t[2];
+    bool ok = true;
+    for (int k = 0; k < 3; k++)
+        ok &= sg[k] * sg[(k + 1) % 3] >= 0 || ev[k] >= 0;
+    for (int c = 0; c < 2 && ok; c++) {
+        signed char side = c ? -1 : 1;
+        n[c] = one_side(sg, ev, side, ids[c], edges[c]);
+        t[c] = tuple_of(s, &side, ids[c], n[c], face[c]);
+        ok = n[c] >= 3;
+    }
+    if (!ok || t[0] == t[1]) {
+        s->nv = 3;                        /* the arrangement starts again after setup */
+        return 0;
+    }
+    if (!reserve_out(s, n[0] + n[1], 2))
+        return -1;
+    for (int c = 0; c < 2; c++) {
+        size_t first = w->npoly;
+        memcpy(s->poly + first, ids[c], n[c] * sizeof *ids[c]);
+        memcpy(s->edge + first, edges[c], n[c]);
+        w->npoly = first + n[c];
+        if (!add_piece(s, first, face[c]))
+            return -1;
+    }
+    return 1;
+}
+
+/* ------------------------------------------------------------------------------------------ */
 
 static bool setup(struct clip_split *s, unsigned nunits, const float *const dir[3],
                   unsigned ncut, const double cut[][3])
@@ -872,6 +995,11 @@ bool clip_split_triangle_cut(struct clip_split *s, unsigned nunits, const float 
     if (nunits > CLIP_MAX_UNITS || ncut > CLIP_MAX_CUTS || !setup(s, nunits, dir, ncut, cut))
         return false;
     struct clip_ws *w = s->ws;
+    if (w->m == 1 && w->act[0] < w->nplanes && !clip_split_arrangement_only) {
+        int done = split_one_plane(s);
+        if (done)
+            return done > 0;
+    }
     for (int e = 0; e < 3; e++)
         if (!add_edge_vertices(s, e))
             return false;

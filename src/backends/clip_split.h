@@ -177,6 +177,10 @@ bool clip_split_triangle_cut(struct clip_split *s, unsigned nunits, const float 
 
 void clip_split_free(struct clip_split *s);
 
+/** For tests: every triangle through the arrangement, none through the one-plane path
+ * (clip_split.c: split_one_plane builds the same pieces directly). */
+extern bool clip_split_arrangement_only;
+
 /** Apply a recipe to n floats of the three vertices' attribute arrays (inline: a generated
  * vertex applies it to each of its attributes). */
 static inline void clip_recipe_apply(const struct clip_recipe *r, const float *const a[3],

@@ -457,6 +457,66 @@ static void check_classify(struct rng *r)
     }
 }
 
+/* The one-plane path (clip_split.c: split_one_plane) gives what the arrangement gives, recipe
+ * for recipe and piece for piece, bit for bit: the pixels depend on every one of them. */
+static long one_plane_crossed;
+
+static bool same_recipe(const struct clip_recipe *a, const struct clip_recipe *b)
+{
+    return a->kind == b->kind && a->a == b->a && a->b == b->b && a->cut == b->cut &&
+           !memcmp(&a->u, &b->u, sizeof a->u) && !memcmp(a->w, b->w, sizeof a->w);
+}
+
+static void check_same_as_arrangement(const struct clip_split *s1, struct clip_split *s2,
+                                      unsigned nunits, const float *const d[3], const char *what)
+{
+    clip_split_arrangement_only = true;
+    size_t n = clip_split_triangle(s2, nunits, d);
+    clip_split_arrangement_only = false;
+    CHECK(n > 0, "out of memory");
+    bool same = s1->nv == s2->nv && s1->npiece == s2->npiece && s1->fallbacks == s2->fallbacks;
+    for (size_t i = 0; same && i < s1->nv; i++)
+        same = same_recipe(&s1->v[i], &s2->v[i]);
+    for (size_t p = 0; same && p < s1->npiece; p++) {
+        const struct clip_piece *a = &s1->piece[p], *b = &s2->piece[p];
+        same = a->first == b->first && a->count == b->count && !memcmp(a->face, b->face, nunits) &&
+               !memcmp(s1->poly + a->first, s2->poly + b->first, a->count * sizeof *s1->poly) &&
+               !memcmp(s1->edge + a->first, s2->edge + b->first, a->count);
+    }
+    struct clip_vclass c[3];
+    for (int k = 0; k < 3; k++)
+        clip_classify(nunits, d[k], &c[k]);
+    uint64_t crossed = (c[0].pos | c[1].pos | c[2].pos) & (c[0].neg | c[1].neg | c[2].neg);
+    one_plane_crossed += __builtin_popcountll(crossed) == 1;
+    CHECK(same, "%s: the split differs from the arrangement's (%zu/%zu vertices, %zu/%zu pieces)",
+          what, s1->nv, s2->nv, s1->npiece, s2->npiece);
+}
+
+/* Triangles that one plane alone crosses (the one-plane path's), drawn from every family. */
+static void check_one_plane_triangles(struct rng *r, struct clip_split *s1, struct clip_split *s2,
+                                      long count)
+{
+    for (long i = 0; i < count;) {
+        unsigned nunits = 1 + (i % 5 == 2);
+        float dir[3][NDIR];
+        gen_triangle(r, nunits, dir);
+        const float *d[3] = { dir[0], dir[1], dir[2] };
+        struct clip_vclass c[3];
+        for (int k = 0; k < 3; k++)
+            clip_classify(nunits, d[k], &c[k]);
+        uint64_t crossed = (c[0].pos | c[1].pos | c[2].pos) & (c[0].neg | c[1].neg | c[2].neg);
+        if (__builtin_popcountll(crossed) != 1)
+            continue;
+        CHECK(clip_split_triangle(s1, nunits, d) > 0, "out of memory");
+        char what[64];
+        snprintf(what, sizeof what, "one-plane triangle %ld (%u units)", i, nunits);
+        check_recipes(s1);
+        check_pieces(s1, nunits, dir, r, what);
+        check_same_as_arrangement(s1, s2, nunits, d, what);
+        i++;
+    }
+}
+
 int main(int argc, char **argv)
 {
     long count = argc > 1 ? atol(argv[1]) : 20000;
@@ -479,6 +539,7 @@ int main(int argc, char **argv)
         snprintf(what, sizeof what, "triangle %ld (%u units)", i, nunits);
         int before = check_failures;
         check_pieces(&s1, nunits, dir, &r, what);
+        check_same_as_arrangement(&s1, &s2, nunits, d, what);
         if (check_failures > before) {
             fprintf(stderr, "%s failed\n", what);
             if (getenv("CLIP_SPLIT_DUMP"))
@@ -490,6 +551,9 @@ int main(int argc, char **argv)
             check_unsplit_neighbour(&s1, &r);
         check_segment(nunits, &r);
     }
+    check_one_plane_triangles(&r, &s1, &s2, count / 2);
+    printf("%ld triangles compared with the arrangement, %ld of them crossed by one plane\n",
+           count + count / 2, one_plane_crossed);
     printf("%ld triangles, %ld split, %ld pieces; adversarial shared edges that differ after a"
            " cell-wise fallback: %ld of %ld\n", count, split, pieces, singular_mismatches,
            (count + 3) / 4);
