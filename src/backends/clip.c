@@ -32,6 +32,7 @@
 #include "clip_emit.h"
 #include "clip_light.h"
 #include "clip_probe.h"
+#include "clip_sched.h"
 #include "emu.h"
 
 #include "cs_core.h"
@@ -74,6 +75,7 @@ struct clip_ctx {
     uint32_t stamp;                /* entries of this draw: seen[].stamp == stamp */
     bool fences;                   /* the host has glFenceSync (kick) */
     size_t unkicked;               /* vertices drawn since the last fence */
+    struct clip_sched sched;       /* where the host's rasterizer threads run (clip_sched.h) */
 };
 
 static struct clip_ctx *clip_of(struct cs_context *c)
@@ -1079,10 +1081,14 @@ static void clip_draw(struct cs_context *c, const struct cs_emu_plan *p,
         struct cs_emu_prims part = *g;
         part.v = g->v + at;
         part.n = part_length(g, per, at, (unsigned)k);
-        if (!draw_part(c, p, x, &part, hs, attrs, quads02) || kick_cached())
+        bool cached = draw_part(c, p, x, &part, hs, attrs, quads02);
+        if (!cached)
+            clip_sched_build(&x->sched);  /* the parts after this one are built too */
+        if (!cached || kick_cached())
             kick(c, x, part.n, true);
         at += part.n;
     }
+    clip_sched_tail(&x->sched);
 }
 
 static void clip_detach_ctx(struct cs_context *c)
@@ -1116,6 +1122,7 @@ static void clip_attach_ctx(struct cs_context *c)
     struct clip_ctx *x = clip_of(c);
     if (x) {
         clip_probe_quads(c, &x->quads);
+        clip_sched_attach(&x->sched, c->info.renderer);
         /* GL 3.2 (ARB_sync) in any profile. */
         x->fences = c->host->glFenceSync && c->host->glDeleteSync &&
                     c->info.major * 10 + c->info.minor >= 32;

@@ -5,7 +5,7 @@ backend_sources = files('backends.c', 'native.c')
 clip_have_front = fs.exists(meson.current_source_dir() / '..' / 'layer' / 'emu_api.c') and \
   fs.exists(meson.current_source_dir() / '..' / 'layer' / 'emu_geom.c')
 clip_pure_sources = files('clip_split.c')
-clip_sources = files('clip.c', 'clip_build.c', 'clip_cache.c', 'clip_emit.c', 'clip_light.c', 'clip_probe.c', 'clip_split.c')
+clip_sources = files('clip.c', 'clip_build.c', 'clip_cache.c', 'clip_emit.c', 'clip_light.c', 'clip_probe.c', 'clip_sched.c', 'clip_split.c')
 if clip_have_front
   backend_sources += clip_sources
 endif

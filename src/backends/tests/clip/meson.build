@@ -13,6 +13,11 @@ clip_image_lib = static_library('clip_image', 'clip_image.cpp', dependencies : [
 clip_render = executable('clip-render', 'clip_render.c', link_with : clip_image_lib,
   include_directories : [inc_public], dependencies : [osmesa_dep, m_dep])
 
+# Where llvmpipe's rasterizer threads run while a large draw is built (stand-in threads).
+test_clip_sched = executable('test_clip_sched', 'test_clip_sched.c', files('../../clip_sched.c'),
+  include_directories : clip_test_inc, dependencies : [dependency('threads')], c_args : ['-D_GNU_SOURCE'])
+test('clip_sched', test_clip_sched, suite : 'clip', timeout : 30)
+
 # Through the whole layer: clip-render raw and under build/cubeshim --backend clip, in one test
 # per group.  Only when the emulation front end is in the tree (clip needs it).
 if clip_have_front
