@@ -935,6 +935,9 @@ static bool draw_part(struct cs_context *c, const struct cs_emu_plan *p, struct 
  * first 4096-vertex part, across the face boundaries, was built.  The pixels are those of one
  * draw: parts are split only where the host's own draw has no state between primitives
  * (independent primitives), and where regrouping the runs cannot show (see part_prims).
+ * Where the rasterizer threads run meanwhile is clip_sched.h's: left to the kernel, one of them
+ * woken while this thread builds waits behind it on this thread's CPU, its partner waits for it
+ * at the scene's barrier, and the other CPU idles.
  * Runs from the cache (clip_cache.h: a still view) are quick to draw, as the program's own
  * draw would be, so they are not kicked: the rasterizer threads then sleep until the
  * program's glFinish flushes the whole frame at once, as under native, and that flush wakes
