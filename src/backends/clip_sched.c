@@ -45,18 +45,25 @@ static void find_threads(struct clip_sched *s)
             s->tid[s->nthreads++] = by_number[n];
 }
 
+/* The calling thread's CPUs into s->allowed and s->cpus; false when they cannot be read. */
+static bool read_allowed(struct clip_sched *s)
+{
+    if (sched_getaffinity(0, sizeof s->allowed, &s->allowed) != 0)
+        return false;
+    s->ncpus = 0;
+    for (int cpu = 0; cpu < CPU_SETSIZE; cpu++)
+        if (CPU_ISSET(cpu, &s->allowed))
+            s->cpus[s->ncpus++] = cpu;
+    return true;
+}
+
 void clip_sched_attach(struct clip_sched *s, const char *renderer)
 {
     memset(s, 0, sizeof *s);
     const char *e = getenv("CUBESHIM_CLIP_PIN");
     if ((e && !strcmp(e, "0")) || !renderer || !strstr(renderer, "llvmpipe"))
         return;
-    if (sched_getaffinity(0, sizeof s->allowed, &s->allowed) != 0)
-        return;
-    for (int cpu = 0; cpu < CPU_SETSIZE; cpu++)
-        if (CPU_ISSET(cpu, &s->allowed))
-            s->cpus[s->ncpus++] = cpu;
-    if (s->ncpus < 2)
+    if (!read_allowed(s) || s->ncpus < 2)
         return;                           /* one CPU: nowhere else to go */
     find_threads(s);
     s->on = s->nthreads > 0;
@@ -73,8 +80,11 @@ void clip_sched_build(struct clip_sched *s)
 {
     if (!s->on || s->pinned)
         return;
+    /* The thread's CPUs as they are now (the program may have changed them): what the tail
+     * gives back. */
     int cpu = sched_getcpu();
-    if (cpu < 0 || cpu >= CPU_SETSIZE || !CPU_ISSET(cpu, &s->allowed))
+    if (!read_allowed(s) || s->ncpus < 2 || cpu < 0 || cpu >= CPU_SETSIZE ||
+        !CPU_ISSET(cpu, &s->allowed))
         return;
     cpu_set_t here, others = s->allowed;
     CPU_ZERO(&here);

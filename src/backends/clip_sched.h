@@ -29,7 +29,7 @@
 struct clip_sched {
     bool on;
     bool pinned;                          /* between clip_sched_build and clip_sched_tail */
-    cpu_set_t allowed;                    /* the program's thread's own CPUs */
+    cpu_set_t allowed;                    /* the GL thread's own CPUs (read at each build) */
     int cpus[CPU_SETSIZE], ncpus;         /* those, in order */
     pid_t tid[CLIP_SCHED_MAX_THREADS];    /* the rasterizer threads, by their number */
     int nthreads;

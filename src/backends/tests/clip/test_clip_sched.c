@@ -125,6 +125,22 @@ int main(void)
     me = affinity(0);
     CHECK(CPU_EQUAL(&me, &orig), "a second tail keeps the GL thread's CPUs");
 
+    /* The program puts its GL thread on one CPU after the context was made: a build keeps
+     * that (one CPU: nothing to place), and moves no rasterizer thread. */
+    cpu_set_t one_cpu;
+    CPU_ZERO(&one_cpu);
+    CPU_SET(cpus[n - 1], &one_cpu);
+    CHECK(sched_setaffinity(0, sizeof one_cpu, &one_cpu) == 0, "sched_setaffinity");
+    clip_sched_build(&s);
+    clip_sched_tail(&s);
+    me = affinity(0);
+    CHECK(CPU_EQUAL(&me, &one_cpu), "the program's own choice of one CPU is kept");
+    for (int k = 0; k < NTHREADS; k++) {
+        cpu_set_t t = affinity(s.tid[k]);
+        CHECK(only(&t, cpus[k % n]), "with the GL thread on one CPU: rasterizer %d not moved", k);
+    }
+    CHECK(sched_setaffinity(0, sizeof orig, &orig) == 0, "sched_setaffinity");
+
     /* A rasterizer thread that is gone (its context destroyed) ends the placing. */
     pthread_mutex_lock(&lock);
     quit = true;
