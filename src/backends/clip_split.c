@@ -345,21 +345,32 @@ static bool edge_face_changes(const struct edge_data *ed, unsigned unit, double 
     return false;
 }
 
-static void edge_setup(const struct clip_ws *w, int e, struct edge_data *ed)
+/* Edge e's ends in canonical order (by value: both triangles of a shared edge agree); returns
+ * their comparison, 0 when the two directions are the same. */
+static int canonical_ends(const struct clip_ws *w, int e, int *lo, int *hi)
 {
     int i = e, j = (e + 1) % 3;
     int c = dir_compare(w->dir[i], w->dir[j], 3 * (size_t)w->nunits);
-    ed->lo = c <= 0 ? i : j;
-    ed->hi = c <= 0 ? j : i;
+    *lo = c <= 0 ? i : j;
+    *hi = c <= 0 ? j : i;
+    return c;
+}
+
+/* Where plane p, of opposite strict signs at the ends, crosses the edge lo -> hi. */
+static double crossing_u(const struct clip_ws *w, int lo, int hi, unsigned p)
+{
+    double a = w->f[lo][p], b = w->f[hi][p];
+    double u = a / (a - b);
+    return u < 0 ? 0 : u > 1 ? 1 : u;
+}
+
+static void edge_setup(const struct clip_ws *w, int e, struct edge_data *ed)
+{
+    int c = canonical_ends(w, e, &ed->lo, &ed->hi);
     for (unsigned p = 0; p < w->nall; p++) {
         ed->slo[p] = sign_of(w->cls[ed->lo].pos, w->cls[ed->lo].neg, p);
         ed->shi[p] = sign_of(w->cls[ed->hi].pos, w->cls[ed->hi].neg, p);
-        ed->cu[p] = -1;
-        if (c != 0 && ed->slo[p] * ed->shi[p] < 0) {
-            double a = w->f[ed->lo][p], b = w->f[ed->hi][p];
-            double u = a / (a - b);
-            ed->cu[p] = u < 0 ? 0 : u > 1 ? 1 : u;
-        }
+        ed->cu[p] = c != 0 && ed->slo[p] * ed->shi[p] < 0 ? crossing_u(w, ed->lo, ed->hi, p) : -1;
     }
 }
 
@@ -872,14 +883,11 @@ static int split_one_plane(struct clip_split *s)
     signed char sg[3] = { vsg(w, 0)[0], vsg(w, 1)[0], vsg(w, 2)[0] };
     int ev[3] = { -1, -1, -1 };
     for (int e = 0; e < 3; e++) {
-        int i = e, j = (e + 1) % 3;
-        if (sg[i] * sg[j] >= 0)
+        if (sg[e] * sg[(e + 1) % 3] >= 0)
             continue;                     /* no point on this edge (add_edge_vertices) */
-        /* edge_setup's canonical order and crossing (the ends differ: their sides do) */
-        int c = dir_compare(w->dir[i], w->dir[j], 3 * (size_t)w->nunits);
-        int lo = c <= 0 ? i : j, hi = c <= 0 ? j : i;
-        double a = w->f[lo][p], b = w->f[hi][p], u = a / (a - b);
-        u = u < 0 ? 0 : u > 1 ? 1 : u;
+        int lo, hi;                       /* (the ends differ: their sides do) */
+        canonical_ends(w, e, &lo, &hi);
+        double u = crossing_u(w, lo, hi, p);
         bool kept = false;
         for (unsigned unit = 0; unit < w->nunits && !kept; unit++)
             kept = face_changes_on_edge(w, lo, hi, p, unit);
