@@ -1137,6 +1137,34 @@ static bool host_cut_edge(const struct clip_window *w, const float *const pos[3]
     return false;
 }
 
+/* Keeps (in order) the points pt[0 .. n-1] (parameters t) whose window positions lie strictly
+ * between the ends A and B of the host's clipped edge; returns how many.  Where the host clips
+ * the triangle at x = +-w or y = +-w before the near or far plane, its edge along that plane
+ * ends on the viewport's border (host_cut_edge), and a point of the pieces beyond it lies
+ * outside the viewport, where the host cuts the pieces along the border too: no pixel centre
+ * is near it, so it needs no place.  Placed between A and B instead, it would no longer be on
+ * the face boundary it stands for (seed 3768: the point where a +X/+Y boundary met the far
+ * plane, 3 px above the viewport's top, went to a grid point inside by place_off_edge, and
+ * the +Y piece covered a wedge of the +X face's pixels). */
+static size_t within_host_edge(const struct clip_window *w, const float *const pos[3],
+                               const double A[2], const double B[2], struct clip_recipe **pt,
+                               double *t, size_t n)
+{
+    double ex = B[0] - A[0], ey = B[1] - A[1], len2 = ex * ex + ey * ey;
+    size_t m = 0;
+    for (size_t k = 0; k < n; k++) {
+        double P[2];
+        if (!recipe_window(w, pos, pt[k], P))
+            continue;
+        double s = ((P[0] - A[0]) * ex + (P[1] - A[1]) * ey) / len2;
+        if (s > 0 && s < 1) {
+            pt[m] = pt[k];
+            t[m++] = t[k];
+        }
+    }
+    return m;
+}
+
 /* The corners of the pieces that lie on cut plane `cut` (recipe field) inside the triangle,
  * between its two points on the triangle's edges (the host's line there): each moved along
  * the plane (weights between those two points'), a grid step at a time, to the nearest place
@@ -1160,7 +1188,8 @@ static void place_on_cut(const struct clip_window *w, const float *const pos[3],
         return;
     /* The host's line: its ends as the host clips, in end[0] -> end[1]'s direction. */
     double H[2][2];
-    if (host_cut_edge(w, pos, 3 + (int)cut, H[0], H[1])) {
+    bool host_ends = host_cut_edge(w, pos, 3 + (int)cut, H[0], H[1]);
+    if (host_ends) {
         int first = (H[1][0] - H[0][0]) * (B[0] - A[0]) + (H[1][1] - H[0][1]) * (B[1] - A[1]) < 0;
         memcpy(E, H[first], sizeof E);
         memcpy(B, H[!first], sizeof B);
@@ -1179,6 +1208,8 @@ static void place_on_cut(const struct clip_window *w, const float *const pos[3],
             t[j] = t[j - 1], pt[j] = pt[j - 1];
             t[j - 1] = x, pt[j - 1] = r;
         }
+    if (host_ends)
+        n = within_host_edge(w, pos, A, B, pt, t, n);
     double step = 1 / (len * w->snap), prev_t = 0, prev[2] = { A[0], A[1] };
     double dx = fabs(B[0] - A[0]), dy = fabs(B[1] - A[1]);
     double slope = fmin(dx, dy) / fmax(dx, dy);
