@@ -1435,12 +1435,31 @@ static bool window_edge_on(const struct clip_build *b, const struct clip_window 
     return side(p[0], p[1], p[2][0], p[2][1], w->snap) == 0;
 }
 
+/* A triangle with two equal positions, in polygon mode FILL: it has no area, makes no fragment
+ * (GL 1.3 3.5.1), and is not sent (walk_independent, emit_triangle), as zero_area leaves out
+ * such fan triangles of the pieces and `degenerate` such strip triangles: sent whole into the
+ * run of a face that pieces of another triangle also have, it triggers the llvmpipe bug
+ * described at zero_area (seed 9110 of generator 2: a DrawElements GL_TRIANGLES whose second
+ * triangle is one vertex three times, on the face of a piece of the first; that run of 9
+ * vertices drew nothing of the piece; the host, given the draw as it is, draws it). */
+static bool coincident_corners(const struct clip_build *b, const struct clip_draw *d,
+                               const size_t tri[3])
+{
+    if (b->edge_flags || b->point_mode)
+        return false;
+    const float *p = d->v[tri[0]].pos, *q = d->v[tri[1]].pos, *r = d->v[tri[2]].pos;
+    size_t n = sizeof d->v[0].pos;
+    return !memcmp(p, q, n) || !memcmp(q, r, n) || !memcmp(p, r, n);
+}
+
 /* One triangle of a decomposed primitive: tri[0..2] in the host's order, boundary[k] the edge
  * flag of edge tri[k] -> tri[k+1] (0 for an internal diagonal), prov the vertex whose colours
  * flat shading gives it (tri[2], except in llvmpipe's quads split along 0-2). */
 static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const size_t tri[3],
                           const unsigned char boundary[3], size_t prov)
 {
+    if (coincident_corners(b, d, tri))
+        return true;
     bool centre[CLIP_MAX_UNITS];
     for (unsigned k = 0; k < b->nunits; k++)
         centre[k] = all_zero(b, d, tri, 3, k);
@@ -1892,7 +1911,9 @@ static bool walk_independent(struct walk *w)
         return true;
     case GL_TRIANGLES:
         for (size_t i = 0; i + 2 < n; i += 3)
-            if (!whole(w, GL_TRIANGLES, i, 3, &done) ||
+            if (coincident_corners(w->b, d, (const size_t[3]){ i, i + 1, i + 2 }))
+                continue;
+            else if (!whole(w, GL_TRIANGLES, i, 3, &done) ||
                 (!done && !tri(w, i, i + 1, i + 2, ef(d, i), ef(d, i + 1), ef(d, i + 2))))
                 return false;
         return true;
