@@ -1945,12 +1945,7 @@ static bool walk_independent(struct walk *w)
  * modes its edges and vertices are drawn: it is kept. */
 static bool degenerate(const struct walk *w, size_t i)
 {
-    const struct cs_emu_vertex *v = w->d->v;
-    if (w->b->edge_flags || w->b->point_mode)
-        return false;
-    return !memcmp(v[i].pos, v[i + 1].pos, sizeof v->pos) ||
-           !memcmp(v[i + 1].pos, v[i + 2].pos, sizeof v->pos) ||
-           !memcmp(v[i].pos, v[i + 2].pos, sizeof v->pos);
+    return coincident_corners(w->b, w->d, (const size_t[3]){ i, i + 1, i + 2 });
 }
 
 /* Strip triangle i in the host's order: (i, i+1, i+2), odd i (i+1, i, i+2). */
