@@ -619,6 +619,39 @@ def without_refused(seq):
     return '\n'.join(lines) + '\n' if dropped else None
 
 
+GEN_ENABLES = {'S': ('GL_TEXTURE_GEN_S', '0x0C60', '0x0c60'), 'T': ('GL_TEXTURE_GEN_T', '0x0C61', '0x0c61'),
+               'R': ('GL_TEXTURE_GEN_R', '0x0C62', '0x0c62'), 'Q': ('GL_TEXTURE_GEN_Q', '0x0C63', '0x0c63')}
+CUBE_GEN_MODES = ('GL_REFLECTION_MAP', 'GL_NORMAL_MAP', '0x8512', '0x8511')
+
+
+def without_unused_cube_texgen_modes(seq):
+    """D25: the sequence's op lines without the TexGen ops that set GL_TEXTURE_GEN_MODE to a
+    cube-map mode (REFLECTION_MAP, NORMAL_MAP) for a coordinate whose generation the sequence
+    never enables (no Enable of its GL_TEXTURE_GEN_x on any unit, in a list or not, and for q
+    no EnableGenQ): GL 1.3 2.10.4 generates a coordinate only where its generation is enabled,
+    so such a mode draws nothing, and the sequence without it draws the same.  None when
+    there is none to leave out."""
+    ops = [op for _, op, _ in seq.ops]
+    enabled = set()
+    for op in ops:
+        w = op.split()
+        if w and w[0] == 'EnableGenQ':
+            enabled.add('Q')
+        elif len(w) > 1 and w[0] == 'Enable':
+            enabled |= {c for c, names in GEN_ENABLES.items() if w[1] in names}
+    lines, dropped = [], False
+    for op in ops:
+        w = op.split()
+        coord = w[1][3:] if len(w) > 3 and w[1].startswith('GL_') else None
+        if (w and w[0].startswith('TexGen') and w[0] != 'TexGenPlane' and len(w) > 3 and
+                w[2] == 'GL_TEXTURE_GEN_MODE' and w[3] in CUBE_GEN_MODES and
+                coord in GEN_ENABLES and coord not in enabled):
+            dropped = True
+            continue
+        lines.append(op)
+    return '\n'.join(lines) + '\n' if dropped else None
+
+
 COPY_OPS = ('CopyTexImage2D', 'CopyTexSubImage2D')
 FACE_OPS = ('TexImage2D', 'TexSubImage2D') + COPY_OPS
 # ops after which a later GetTexImage may read another cube map, when they succeed (a list
@@ -1148,6 +1181,7 @@ class Judge:
         self.d21(out, raws, others, masks)
         self.d22(out, raws, others, masks)
         self.d24(out, raws, others, masks)
+        self.d25(out, raws, others, masks)
         self.d12(out, raws)
         self.copied(out, raws)
         return out
@@ -1339,6 +1373,16 @@ class Judge:
                                         (masks[i][0], amask[j].image))[0] is True
             if same_as_b and not same_as_raw:
                 out[i] = ('host-deviation:' + rule,) + out[i][1:]
+
+    def d25(self, out, raws, others, masks):
+        """D25 (README): where the raw host, run again without the cube-map texgen modes of
+        coordinates whose generation the sequence never enables (without_unused_cube_texgen_modes;
+        such a mode generates nothing, GL 1.3 2.10.4), draws another picture, and that picture is
+        what the backend drew, the difference is the host's: llvmpipe's drawing follows the
+        mode of a coordinate whose generation is off, and an emulating backend keeps a cube
+        mode from the host."""
+        self.respecified(out, raws, others, masks, without_unused_cube_texgen_modes, 'D25',
+                         ('backend', 'layer', 'three-way'))
 
     def d14(self, out, raws, others, masks):
         """D14 (README): GL 1.3 2.5, a command that generates an error "is ignored, so it has no

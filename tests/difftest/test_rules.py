@@ -597,6 +597,28 @@ def test_lists_direct():
           ['Rect 0 0 1 1'])
 
 
+def test_d25_unused_cube_modes():
+    """D25's re-run text: the cube-map texgen modes of coordinates whose generation is never
+    enabled left out, every other op as it was; nothing when a coordinate's generation is
+    enabled anywhere (a list included) or when there is no such mode."""
+    s = seq('TexGenf GL_R GL_TEXTURE_GEN_MODE GL_REFLECTION_MAP | e=0',
+            'TexGeni GL_S GL_TEXTURE_GEN_MODE GL_NORMAL_MAP | e=0',
+            'TexGeni GL_T GL_TEXTURE_GEN_MODE GL_OBJECT_LINEAR | e=0',
+            'TexGeniv GL_Q GL_TEXTURE_GEN_MODE GL_NORMAL_MAP | e=0',
+            'NewList 1 GL_COMPILE | e=0', 'Enable GL_TEXTURE_GEN_S | e=0', 'EndList | e=0',
+            'EnableGenQ 0 0 1 1 | e=0', 'Rect 0 0 1 1 | e=0')
+    check('D25 leaves out only the never-enabled coordinate\'s cube mode (r), not s (enabled in a '
+          'list), t (not a cube mode) nor q (EnableGenQ)', dt.without_unused_cube_texgen_modes(s).splitlines(),
+          ['TexGeni GL_S GL_TEXTURE_GEN_MODE GL_NORMAL_MAP', 'TexGeni GL_T GL_TEXTURE_GEN_MODE GL_OBJECT_LINEAR',
+           'TexGeniv GL_Q GL_TEXTURE_GEN_MODE GL_NORMAL_MAP', 'NewList 1 GL_COMPILE',
+           'Enable GL_TEXTURE_GEN_S', 'EndList', 'EnableGenQ 0 0 1 1', 'Rect 0 0 1 1'])
+    check('D25 keeps a cube mode whose generation is enabled',
+          dt.without_unused_cube_texgen_modes(seq('TexGeni GL_R GL_TEXTURE_GEN_MODE GL_REFLECTION_MAP | e=0',
+                                                  'Enable GL_TEXTURE_GEN_R | e=0', 'Rect 0 0 1 1 | e=0')), None)
+    check('D25 needs a cube mode', dt.without_unused_cube_texgen_modes(
+        seq('TexGeni GL_R GL_TEXTURE_GEN_MODE GL_EYE_LINEAR | e=0', 'Rect 0 0 1 1 | e=0')), None)
+
+
 def test_d24_wrapped():
     """D24's re-run text: lists_direct with each draw a called list runs compiled alone into a
     list of its own and called at once; draws outside lists and other commands as they were."""
@@ -1375,6 +1397,7 @@ def main():
     test_d21_untextured()
     test_d22_composite()
     test_d24_wrapped()
+    test_d25_unused_cube_modes()
     test_d24_pinned()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
