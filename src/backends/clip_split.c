@@ -29,7 +29,6 @@ static struct face_hs face_hs[CS_FACE_COUNT][4];
 static unsigned need_pos[CS_FACE_COUNT], need_neg[CS_FACE_COUNT];   /* strict containment */
 /* clip_strict_face by table: index pos | neg << 6 of one unit's six planes. */
 signed char clip_strict_face_table[1u << (2 * CLIP_UNIT_PLANES)];
-#define strict_face clip_strict_face_table
 /* face_from_signs by table, with the same index. */
 static signed char signs_face[1u << (2 * CLIP_UNIT_PLANES)];
 static int face_from_signs(const signed char s[CLIP_UNIT_PLANES]);
@@ -64,16 +63,16 @@ __attribute__((constructor)) static void clip_split_tables(void)
                 need_neg[f] |= 1u << h->plane;
         }
     }
-    for (unsigned k = 0; k < sizeof strict_face; k++) {
+    for (unsigned k = 0; k < sizeof clip_strict_face_table; k++) {
         unsigned p = k & 63u, q = k >> 6;
         signed char sg[CLIP_UNIT_PLANES];
         for (int i = 0; i < CLIP_UNIT_PLANES; i++)
             sg[i] = (signed char)((p >> i & 1u) ? 1 : (q >> i & 1u) ? -1 : 0);
         signs_face[k] = (signed char)(p & q ? -1 : face_from_signs(sg));
-        strict_face[k] = -1;
+        clip_strict_face_table[k] = -1;
         for (int f = 0; f < CS_FACE_COUNT; f++)
             if ((p & need_pos[f]) == need_pos[f] && (q & need_neg[f]) == need_neg[f]) {
-                strict_face[k] = (signed char)f;
+                clip_strict_face_table[k] = (signed char)f;
                 break;
             }
     }

@@ -619,9 +619,10 @@ def without_refused(seq):
     return '\n'.join(lines) + '\n' if dropped else None
 
 
-GEN_ENABLES = {'S': ('GL_TEXTURE_GEN_S', '0x0C60', '0x0c60'), 'T': ('GL_TEXTURE_GEN_T', '0x0C61', '0x0c61'),
-               'R': ('GL_TEXTURE_GEN_R', '0x0C62', '0x0c62'), 'Q': ('GL_TEXTURE_GEN_Q', '0x0C63', '0x0c63')}
-CUBE_GEN_MODES = ('GL_REFLECTION_MAP', 'GL_NORMAL_MAP', '0x8512', '0x8511')
+# (op words compared lower case: an enum named or in hex)
+GEN_ENABLES = {'S': ('gl_texture_gen_s', '0x0c60'), 'T': ('gl_texture_gen_t', '0x0c61'),
+               'R': ('gl_texture_gen_r', '0x0c62'), 'Q': ('gl_texture_gen_q', '0x0c63')}
+CUBE_GEN_MODES = ('gl_reflection_map', 'gl_normal_map', '0x8512', '0x8511')
 
 
 def without_unused_cube_texgen_modes(seq):
@@ -638,13 +639,13 @@ def without_unused_cube_texgen_modes(seq):
         if w and w[0] == 'EnableGenQ':
             enabled.add('Q')
         elif len(w) > 1 and w[0] == 'Enable':
-            enabled |= {c for c, names in GEN_ENABLES.items() if w[1] in names}
+            enabled |= {c for c, names in GEN_ENABLES.items() if w[1].lower() in names}
     lines, dropped = [], False
     for op in ops:
         w = op.split()
         coord = w[1][3:] if len(w) > 3 and w[1].startswith('GL_') else None
         if (w and w[0].startswith('TexGen') and w[0] != 'TexGenPlane' and len(w) > 3 and
-                w[2] == 'GL_TEXTURE_GEN_MODE' and w[3] in CUBE_GEN_MODES and
+                w[2] == 'GL_TEXTURE_GEN_MODE' and w[3].lower() in CUBE_GEN_MODES and
                 coord in GEN_ENABLES and coord not in enabled):
             dropped = True
             continue
