@@ -145,6 +145,7 @@ void clip_build_free(struct clip_build *b)
     free(b->gen_win);
     free(b->sv);
     free(b->used);
+    free(b->exact);
     free(b->memo);
     free(b->edge_memo);
     clip_split_free(&b->split);
@@ -686,8 +687,9 @@ static double side(const double p[2], const double q[2], double cx, double cy, d
  * part of it, given in the same direction), or exactly on either (where the host's tie rule
  * decides), over q1-q2?  Exact (side()): a centre 1e-5 px from a-b has a firm side, and a
  * margin there made every placement fail (regress/clip-edge-point-exact-side). */
-static bool sliver_holds_centre(const double a[2], const double b[2], const double q1[2],
-                                const double q2[2], double snap)
+static inline __attribute__((always_inline)) bool
+sliver_find(const double a[2], const double b[2], const double q1[2], const double q2[2],
+            double snap, const double *vp, double C[2])
 {
     const double margin = 1.0 / 4096;
     double fx = q2[0] - q1[0], fy = q2[1] - q1[1];
@@ -703,6 +705,10 @@ static bool sliver_holds_centre(const double a[2], const double b[2], const doub
     bool xmajor = fabs(fx) >= fabs(fy);
     int major = xmajor ? 0 : 1;
     double lo = fmin(q1[major], q2[major]), hi = fmax(q1[major], q2[major]);
+    if (vp) {                             /* only the centres in the viewport's columns */
+        lo = fmax(lo, vp[major]);
+        hi = fmin(hi, vp[2 + major]);
+    }
     /* A quick reject per column: where both lines pass farther than `clear` from every pixel
      * centre of the column, on the same side of all of them, no centre is between them or on
      * either, and the exact test below would find none.  Only when both lines go the same way
@@ -735,11 +741,20 @@ static bool sliver_holds_centre(const double a[2], const double b[2], const doub
                 (fabs(cx - b[0]) < margin && fabs(cy - b[1]) < margin))
                 continue;                 /* the triangle's own vertex: the same for both */
             double d1 = side(a, b, cx, cy, snap), d2 = side(q1, q2, cx, cy, snap);
-            if (d1 == 0 || d2 == 0 || (d1 > 0) != (d2 > 0))
+            if (d1 == 0 || d2 == 0 || (d1 > 0) != (d2 > 0)) {
+                if (C)
+                    C[0] = cx, C[1] = cy;
                 return true;
+            }
         }
     }
     return false;
+}
+
+static bool sliver_holds_centre(const double a[2], const double b[2], const double q1[2],
+                                const double q2[2], double snap)
+{
+    return sliver_find(a, b, q1, q2, snap, NULL, NULL);
 }
 
 /* The window position of edge point u (the recipe's rounding, then the host's transform). */
@@ -803,15 +818,17 @@ static bool recipe_lands_on(const struct clip_window *w, const float *const pos[
  * row by row (the major axis) out from P0 (the point's place), strictly between prev and N
  * (the next point's place), nearest the line first; the choice depends on the edge's data
  * only, so a triangle sharing the edge takes the same grid point.  False: none found. */
-/* Grid point Q for the point of recipe *r if neither sliver (prev-Q, Q-B against A-B) holds a
- * pixel centre and weights of the triangle's vertices land there; then *r and prev are Q's. */
-static bool try_grid_point(const struct clip_window *w, const float *const pos[3],
-                           const double A[2], const double B[2], double prev[2],
-                           const double Q[2], struct clip_recipe *r)
+/* Grid point Q for the point of recipe *r if neither sliver (prev-Q, Q-end against A-B; only
+ * the centres in columns of viewport vp = x0, y0, x1, y1 when given) holds a pixel centre and
+ * weights of the triangle's vertices land there; then *r and prev are Q's. */
+static bool try_grid_point_to(const struct clip_window *w, const float *const pos[3],
+                              const double A[2], const double B[2], double prev[2],
+                              const double Q[2], const double end[2], const double *vp,
+                              struct clip_recipe *r)
 {
     double l[3];
-    if (sliver_holds_centre(A, B, prev, Q, w->snap) || sliver_holds_centre(A, B, Q, B, w->snap) ||
-        !weights_at(w, pos, Q, l))
+    if (sliver_find(A, B, prev, Q, w->snap, vp, NULL) ||
+        sliver_find(A, B, Q, end, w->snap, vp, NULL) || !weights_at(w, pos, Q, l))
         return false;
     struct clip_recipe t = *r;
     t.kind = CLIP_V_INNER;
@@ -822,6 +839,13 @@ static bool try_grid_point(const struct clip_window *w, const float *const pos[3
     prev[0] = Q[0];
     prev[1] = Q[1];
     return true;
+}
+
+static bool try_grid_point(const struct clip_window *w, const float *const pos[3],
+                           const double A[2], const double B[2], double prev[2],
+                           const double Q[2], struct clip_recipe *r)
+{
+    return try_grid_point_to(w, pos, A, B, prev, Q, B, NULL, r);
 }
 
 /* A pixel centre exactly on the host's line A-B, where its tie rule decides, is in every
@@ -1285,6 +1309,190 @@ static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, c
     return true;
 }
 
+/* ------------------------------------------------------------------------------------------ */
+/* The face boundaries inside a triangle
+ *
+ * Two pieces of a split triangle meet along a face boundary.  In window space it is a straight
+ * line (the boundary is linear in the triangle's homogeneous weights, and the projective map
+ * takes lines to lines), and natively the host changes face there fragment by fragment, by the
+ * direction it interpolates at each pixel centre.  The pieces' common edge runs between its
+ * ends rounded to the host's grid (and moved along the triangle's edges by place_on_edge), up to
+ * about 1/256 px off the line: a pixel centre between the two takes the other piece, and so the
+ * other face (seeds 15052 and 16864 of generator 2, 96618 of generator 1: centres 0.001-0.005
+ * px from a boundary).  Where a centre is there, the common edge a-b gets one more corner M,
+ * a grid point near the line, where neither a-M nor M-b has a pixel centre on the wrong side
+ * (within the viewport's columns).  Both pieces take M; each is drawn as a fan from a corner
+ * from which every fan triangle keeps the triangle's winding (M, for the piece it bends
+ * into), so together they cover what they covered.  M is interior: no other triangle has it. */
+
+/* The window position of a recipe's point, unrounded (in double from the triangle's
+ * vertices: on the exact face boundary where the splitter put it).  False behind the eye. */
+static bool exact_window(const struct clip_window *w, const float *const pos[3],
+                         const struct clip_recipe *r, double out[2])
+{
+    double p[4], c[4];
+    clip_recipe_apply_d(r, pos, 4, p);
+    for (int i = 0; i < 4; i++)
+        c[i] = w->mvp[i] * p[0] + w->mvp[4 + i] * p[1] + w->mvp[8 + i] * p[2] +
+               w->mvp[12 + i] * p[3];
+    if (!(c[3] > 0))
+        return false;
+    clip_to_grid(w, c, out);
+    out[0] /= w->snap;
+    out[1] /= w->snap;
+    return true;
+}
+
+/* Do the fan triangles of polygon V[0..n-1] from corner `apex` all keep winding `sign` (or
+ * have no area)?  Exact (side(): grid points). */
+static bool fan_keeps_winding(const double (*V)[2], unsigned n, unsigned apex, double sign,
+                              double snap)
+{
+    for (unsigned k = 1; k + 1 < n; k++) {
+        const double *p = V[apex], *q = V[(apex + k) % n], *r = V[(apex + k + 1) % n];
+        if (side(p, q, r[0], r[1], snap) * sign < 0)
+            return false;
+    }
+    return true;
+}
+
+/* A corner for a polygon with M put after corner `after`: M itself when the fan from M keeps
+ * the winding, else the first corner that does; -1 when none does.  V[] has room for the
+ * polygon's count + 1 window positions; the polygon's own are in V[0..n-1]. */
+static int bent_apex(double (*V)[2], unsigned n, unsigned after, const double M[2],
+                     double sign, double snap)
+{
+    for (unsigned k = n; k > after + 1; k--)
+        memcpy(V[k], V[k - 1], sizeof V[0]);
+    memcpy(V[after + 1], M, sizeof V[0]);
+    int apex = -1;
+    if (fan_keeps_winding((const double (*)[2])V, n + 1, after + 1, sign, snap))
+        apex = (int)after + 1;
+    for (unsigned k = 0; k <= n && apex < 0; k++)
+        if (fan_keeps_winding((const double (*)[2])V, n + 1, k, sign, snap))
+            apex = (int)k;
+    for (unsigned k = after + 1; k < n; k++)     /* V as it was */
+        memcpy(V[k], V[k + 1], sizeof V[0]);
+    return apex;
+}
+
+#define CLIP_BEND_CORNERS 32              /* pieces with more corners are left as they are */
+
+/* The window positions (rounded) of piece p's corners into V; its winding's sign into *sign
+ * (0: none, or a corner behind the eye or too far out for side()). */
+static bool piece_window(const struct clip_window *w, const float *const pos[3],
+                         const struct clip_split *s, size_t p, double (*V)[2], double *sign)
+{
+    const struct clip_piece *pc = &s->piece[p];
+    if (pc->count + 1 > CLIP_BEND_CORNERS)
+        return false;
+    for (unsigned k = 0; k < pc->count; k++)
+        if (!recipe_window(w, pos, &s->v[s->poly[pc->first + k]], V[k]) ||
+            !(fabs(V[k][0]) < 65536 && fabs(V[k][1]) < 65536))
+            return false;
+    double area = 0;
+    for (unsigned k = 1; k + 1 < pc->count; k++)
+        area += side(V[0], V[k], V[k + 1][0], V[k + 1][1], w->snap);
+    *sign = area > 0 ? 1 : area < 0 ? -1 : 0;
+    return *sign != 0;
+}
+
+/* Piece p's edge from corner k to k + 1 and piece q's from corner kq to kq + 1, the same
+ * boundary the other way round: a corner M for it when a pixel centre is on the wrong side
+ * (the recipe into the split, both polygons rewritten).  Returns 1 when bent, 0 when left,
+ * -1 when out of memory. */
+static int bend_boundary(const struct clip_window *w, const float *const pos[3],
+                         struct clip_split *s, const double T0[2], const double T1[2],
+                         size_t p, unsigned k, size_t q, unsigned kq, const double vp[4])
+{
+    double Vp[CLIP_BEND_CORNERS][2], Vq[CLIP_BEND_CORNERS][2], sp, sq, C[2];
+    unsigned np = s->piece[p].count, nq = s->piece[q].count;
+    if (!piece_window(w, pos, s, p, Vp, &sp) || !piece_window(w, pos, s, q, Vq, &sq))
+        return 0;
+    const double *Q0 = Vp[k], *Q1 = Vp[(k + 1) % np];
+    if (!sliver_find(T0, T1, Q0, Q1, w->snap, vp, C))
+        return 0;
+    int major = fabs(T1[0] - T0[0]) >= fabs(T1[1] - T0[1]) ? 0 : 1, minor = 1 - major;
+    if (T1[major] == T0[major])
+        return 0;
+    double dir = T1[major] > T0[major] ? 1 : -1, g = 1 / w->snap;
+    double slope = (T1[minor] - T0[minor]) / (T1[major] - T0[major]);
+    /* Candidates row by row (the major axis) out from the centre found, the grid points
+     * either side of the line, nearer first; within a pixel of it. */
+    const int reach = 256;
+    for (int j = 0; j <= 2 * reach; j++) {
+        double m = C[major] + (j & 1 ? 1 : -1) * ((j + 1) / 2) * g;
+        if (!((m - Q0[major]) * dir > 0 && (Q1[major] - m) * dir > 0))
+            continue;
+        double line = (T0[minor] + (m - T0[major]) * slope) * w->snap, fl = floor(line);
+        double cand[2] = { fl, fl + 1 };
+        if (line - fl > 0.5)
+            cand[0] = fl + 1, cand[1] = fl;
+        for (int c = 0; c < 2; c++) {
+            double M[2], prev[2] = { Q0[0], Q0[1] };
+            M[major] = m;
+            M[minor] = cand[c] * g;
+            struct clip_recipe r = { .kind = CLIP_V_INNER };
+            if (!try_grid_point_to(w, pos, T0, T1, prev, M, Q1, vp, &r))
+                continue;
+            int ap = bent_apex(Vp, np, k, M, sp, w->snap);
+            int aq = ap < 0 ? -1 : bent_apex(Vq, nq, kq, M, sq, w->snap);
+            if (aq < 0)
+                continue;
+            int id = clip_split_add_vertex(s, &r);
+            if (id < 0 || !clip_split_insert_corner(s, p, k, (unsigned)id, (unsigned)ap) ||
+                !clip_split_insert_corner(s, q, kq, (unsigned)id, (unsigned)aq))
+                return -1;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* Every boundary between two pieces of other faces, once each (from the piece that has it
+ * from the lower vertex id to the higher); the points' exact positions from b->exact (the
+ * recipes before place_edge_points), the corners added here left alone.  False when out of
+ * memory. */
+static bool bend_boundaries(struct clip_build *b, const struct clip_draw *d,
+                            const float *const pos[3])
+{
+    struct clip_split *s = &b->split;
+    const struct clip_window *w = d->window;
+    const double vp[4] = { w->viewport[0], w->viewport[1], w->viewport[0] + w->viewport[2],
+                           w->viewport[1] + w->viewport[3] };
+    for (size_t p = 0; p < s->npiece; p++) {
+        for (unsigned k = 0; k < s->piece[p].count; k++) {
+            const struct clip_piece *pc = &s->piece[p];
+            unsigned ia = s->poly[pc->first + k], ib = s->poly[pc->first + (k + 1) % pc->count];
+            if (s->edge[pc->first + k] >= 0 || ia >= ib || ib >= b->nexact)
+                continue;
+            size_t q = SIZE_MAX;
+            unsigned kq = 0;
+            for (size_t o = 0; o < s->npiece && q == SIZE_MAX; o++) {
+                const struct clip_piece *po = &s->piece[o];
+                if (o == p || !memcmp(po->face, pc->face, b->nunits))
+                    continue;
+                for (unsigned j = 0; j < po->count; j++)
+                    if (s->poly[po->first + j] == ib &&
+                        s->poly[po->first + (j + 1) % po->count] == ia) {
+                        q = o, kq = j;
+                        break;
+                    }
+            }
+            double T0[2], T1[2];
+            if (q == SIZE_MAX || !exact_window(w, pos, &b->exact[ia], T0) ||
+                !exact_window(w, pos, &b->exact[ib], T1))
+                continue;
+            int bent = bend_boundary(w, pos, s, T0, T1, p, k, q, kq, vp);
+            if (bent < 0)
+                return false;
+            if (bent)
+                k = (unsigned)-1;         /* piece p rewritten: its edges again from the first */
+        }
+    }
+    return true;
+}
+
 /* corner_window's result from the corner's clip coordinates c (to_window's steps after its
  * to_clip: a triangle's own vertex, whose clip coordinates emit_triangle has). */
 static void clip_corner(const struct clip_window *w, const double c[4], struct clip_corner_win *cw)
@@ -1509,9 +1717,18 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
     }
     if (!clip_split_triangle_cut(&b->split, b->nunits, dirs, ncut, cut))
         return false;
+    if (d->window) {
+        /* The vertices as split (bend_boundaries needs their exact places), then placed. */
+        struct clip_split *s = &b->split;
+        if (!grow((void **)&b->exact, &b->cap_exact, s->nv, sizeof *b->exact))
+            return false;
+        memcpy(b->exact, s->v, s->nv * sizeof *s->v);
+        b->nexact = s->nv;
+        if (!place_edge_points(b, d, tri, s, ncut) ||
+            (s->npiece > 1 && !b->edge_flags && !b->point_mode && !bend_boundaries(b, d, pos)))
+            return false;
+    }
     size_t np = b->split.npiece;
-    if (d->window && !place_edge_points(b, d, tri, &b->split, ncut))
-        return false;
     return emit_pieces(b, d, tri, boundary, prov, centre, np, d->window ? c : NULL);
 }
 

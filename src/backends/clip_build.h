@@ -100,6 +100,8 @@ struct clip_build {
     uint32_t sv_stamp;                /* sv[i] is the current triangle's when its stamp is */
     unsigned char *used;              /* per split vertex: a corner of some piece */
     size_t cap_used;
+    struct clip_recipe *exact;        /* the split's vertices before they are placed */
+    size_t cap_exact, nexact;
     struct clip_memo *memo;           /* one cube unit: per vertex its last face coordinates */
     size_t cap_memo;
     uint32_t memo_stamp;              /* memo[i] is this draw's when memo[i].stamp == memo_stamp */

@@ -991,6 +991,36 @@ static bool setup(struct clip_split *s, unsigned nunits, const float *const dir[
     return true;
 }
 
+int clip_split_add_vertex(struct clip_split *s, const struct clip_recipe *r)
+{
+    if (!s->ws || !reserve_vertices(s, s->nv + 1))
+        return -1;
+    s->v[s->nv] = *r;
+    return (int)s->nv++;
+}
+
+bool clip_split_insert_corner(struct clip_split *s, size_t piece, unsigned after, unsigned id,
+                              unsigned apex)
+{
+    struct clip_ws *w = s->ws;
+    struct clip_piece *pc = &s->piece[piece];
+    unsigned n = pc->count + 1;
+    size_t first = w->npoly;
+    if (apex >= n || after >= pc->count || !reserve_out(s, first + n, s->npiece))
+        return false;
+    for (unsigned k = 0; k < n; k++) {
+        unsigned j = (apex + k) % n;      /* position j of the polygon with the corner in */
+        unsigned src = j <= after ? j : j - 1;
+        s->poly[first + k] = j == after + 1 ? id : s->poly[pc->first + src];
+        /* The two edges either side of the new corner replace edge `after`: inside. */
+        s->edge[first + k] = j == after || j == after + 1 ? -1 : s->edge[pc->first + src];
+    }
+    pc->first = (unsigned)first;
+    pc->count = n;
+    w->npoly = first + n;
+    return true;
+}
+
 size_t clip_split_triangle(struct clip_split *s, unsigned nunits, const float *const dir[3])
 {
     return clip_split_triangle_cut(s, nunits, dir, 0, NULL) ? s->npiece : 0;

@@ -175,6 +175,17 @@ size_t clip_split_triangle(struct clip_split *s, unsigned nunits, const float *c
 bool clip_split_triangle_cut(struct clip_split *s, unsigned nunits, const float *const dir[3],
                              unsigned ncut, const double cut[][3]);
 
+/** A vertex of recipe r added to s->v after a split (a corner the caller places inside the
+ * triangle); returns its id, or -1 when out of memory. */
+int clip_split_add_vertex(struct clip_split *s, const struct clip_recipe *r);
+
+/** Piece `piece`'s polygon with vertex `id` put between its corners `after` and `after` + 1
+ * (an edge inside the triangle: both new edges are inside too), then rotated so that corner
+ * `apex` of the new polygon comes first (the corner its fan is drawn from).  False when out
+ * of memory or the positions are not the polygon's. */
+bool clip_split_insert_corner(struct clip_split *s, size_t piece, unsigned after, unsigned id,
+                              unsigned apex);
+
 void clip_split_free(struct clip_split *s);
 
 /** For tests: every triangle through the arrangement, none through the one-plane path
