@@ -1398,20 +1398,19 @@ static bool piece_window(const struct clip_window *w, const float *const pos[3],
 }
 
 /* Piece p's edge from corner k to k + 1 and piece q's from corner kq to kq + 1, the same
- * boundary the other way round: a corner M for it when a pixel centre is on the wrong side
- * (the recipe into the split, both polygons rewritten).  Returns 1 when bent, 0 when left,
- * -1 when out of memory. */
+ * boundary the other way round, exactly the line T0-T1, with pixel centre C on the wrong side:
+ * a corner M for it (the recipe into the split, both polygons rewritten).  Returns 1 when
+ * bent, 0 when left, -1 when out of memory. */
 static int bend_boundary(const struct clip_window *w, const float *const pos[3],
                          struct clip_split *s, const double T0[2], const double T1[2],
-                         size_t p, unsigned k, size_t q, unsigned kq, const double vp[4])
+                         const double C[2], size_t p, unsigned k, size_t q, unsigned kq,
+                         const double vp[4])
 {
-    double Vp[CLIP_BEND_CORNERS][2], Vq[CLIP_BEND_CORNERS][2], sp, sq, C[2];
+    double Vp[CLIP_BEND_CORNERS][2], Vq[CLIP_BEND_CORNERS][2], sp, sq;
     unsigned np = s->piece[p].count, nq = s->piece[q].count;
     if (!piece_window(w, pos, s, p, Vp, &sp) || !piece_window(w, pos, s, q, Vq, &sq))
         return 0;
     const double *Q0 = Vp[k], *Q1 = Vp[(k + 1) % np];
-    if (!sliver_find(T0, T1, Q0, Q1, w->snap, vp, C))
-        return 0;
     int major = fabs(T1[0] - T0[0]) >= fabs(T1[1] - T0[1]) ? 0 : 1, minor = 1 - major;
     if (T1[major] == T0[major])
         return 0;
@@ -1466,6 +1465,12 @@ static bool bend_boundaries(struct clip_build *b, const struct clip_draw *d,
             unsigned ia = s->poly[pc->first + k], ib = s->poly[pc->first + (k + 1) % pc->count];
             if (s->edge[pc->first + k] >= 0 || ia >= ib || ib >= b->nexact)
                 continue;
+            double T0[2], T1[2], Q0[2], Q1[2], C[2];
+            if (!recipe_window(w, pos, &s->v[ia], Q0) || !recipe_window(w, pos, &s->v[ib], Q1) ||
+                !exact_window(w, pos, &b->exact[ia], T0) ||
+                !exact_window(w, pos, &b->exact[ib], T1) ||
+                !sliver_find(T0, T1, Q0, Q1, w->snap, vp, C))
+                continue;
             size_t q = SIZE_MAX;
             unsigned kq = 0;
             for (size_t o = 0; o < s->npiece && q == SIZE_MAX; o++) {
@@ -1479,11 +1484,9 @@ static bool bend_boundaries(struct clip_build *b, const struct clip_draw *d,
                         break;
                     }
             }
-            double T0[2], T1[2];
-            if (q == SIZE_MAX || !exact_window(w, pos, &b->exact[ia], T0) ||
-                !exact_window(w, pos, &b->exact[ib], T1))
+            if (q == SIZE_MAX)
                 continue;
-            int bent = bend_boundary(w, pos, s, T0, T1, p, k, q, kq, vp);
+            int bent = bend_boundary(w, pos, s, T0, T1, C, p, k, q, kq, vp);
             if (bent < 0)
                 return false;
             if (bent)

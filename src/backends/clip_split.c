@@ -257,11 +257,16 @@ void clip_split_free(struct clip_split *s)
     memset(s, 0, sizeof *s);
 }
 
-static bool reserve_vertices(struct clip_split *s, size_t need)
+static bool grow_vertices(struct clip_split *s, size_t need);
+
+static inline bool reserve_vertices(struct clip_split *s, size_t need)
+{
+    return need <= s->ws->cap_v || grow_vertices(s, need);
+}
+
+static bool grow_vertices(struct clip_split *s, size_t need)
 {
     struct clip_ws *w = s->ws;
-    if (need <= w->cap_v)
-        return true;
     size_t n = w->cap_v ? w->cap_v * 2 : 32;
     while (n < need)
         n *= 2;
