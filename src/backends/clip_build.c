@@ -146,6 +146,7 @@ void clip_build_free(struct clip_build *b)
     free(b->sv);
     free(b->used);
     free(b->exact);
+    free(b->bend_line);
     free(b->memo);
     free(b->edge_memo);
     clip_split_free(&b->split);
@@ -686,22 +687,27 @@ static double side(const double p[2], const double q[2], double cx, double cy, d
 /* Is a pixel centre on different sides of the line a-b and of the segment q1-q2 (a piece's
  * part of it, given in the same direction), or exactly on either (where the host's tie rule
  * decides), over q1-q2?  Exact (side()): a centre 1e-5 px from a-b has a firm side, and a
- * margin there made every placement fail (regress/clip-edge-point-exact-side). */
-static inline __attribute__((always_inline)) bool
-sliver_find(const double a[2], const double b[2], const double q1[2], const double q2[2],
-            double snap, const double *vp, double C[2])
+ * margin there made every placement fail (regress/clip-edge-point-exact-side).
+ * sliver_count counts such centres, up to `limit`, the first found into C when given.  With
+ * vp (x0, y0, x1, y1), a-b is a face boundary (bend_boundaries): only the centres in the
+ * viewport's columns count, and a centre exactly on a-b does not (the host's float
+ * interpolation picks a face there, nothing clip can follow: either is the spec's). */
+static inline __attribute__((always_inline)) int
+sliver_count(const double a[2], const double b[2], const double q1[2], const double q2[2],
+             double snap, const double *vp, int limit, double C[2])
 {
+    int found = 0;
     const double margin = 1.0 / 4096;
     double fx = q2[0] - q1[0], fy = q2[1] - q1[1];
     if (fx == 0 && fy == 0)
-        return false;
+        return 0;
     /* q1-q2 on the line a-b itself (grid points exactly on it): the host's edge function of
      * the part is a positive multiple of the line's, so every centre, one on the line too,
      * gets the same side and the same tie (seed 1136: a centre exactly on a strip's shared
      * edge, which only a point exactly on the line leaves as the host covers it). */
     if (side(a, b, q1[0], q1[1], snap) == 0 && side(a, b, q2[0], q2[1], snap) == 0 &&
         (b[0] - a[0]) * fx + (b[1] - a[1]) * fy > 0)
-        return false;
+        return 0;
     bool xmajor = fabs(fx) >= fabs(fy);
     int major = xmajor ? 0 : 1;
     double lo = fmin(q1[major], q2[major]), hi = fmax(q1[major], q2[major]);
@@ -741,20 +747,21 @@ sliver_find(const double a[2], const double b[2], const double q1[2], const doub
                 (fabs(cx - b[0]) < margin && fabs(cy - b[1]) < margin))
                 continue;                 /* the triangle's own vertex: the same for both */
             double d1 = side(a, b, cx, cy, snap), d2 = side(q1, q2, cx, cy, snap);
-            if (d1 == 0 || d2 == 0 || (d1 > 0) != (d2 > 0)) {
-                if (C)
+            if (d1 == 0 ? !vp : d2 == 0 || (d1 > 0) != (d2 > 0)) {
+                if (C && !found)
                     C[0] = cx, C[1] = cy;
-                return true;
+                if (++found >= limit)
+                    return found;
             }
         }
     }
-    return false;
+    return found;
 }
 
 static bool sliver_holds_centre(const double a[2], const double b[2], const double q1[2],
                                 const double q2[2], double snap)
 {
-    return sliver_find(a, b, q1, q2, snap, NULL, NULL);
+    return sliver_count(a, b, q1, q2, snap, NULL, 1, NULL) > 0;
 }
 
 /* The window position of edge point u (the recipe's rounding, then the host's transform). */
@@ -818,17 +825,13 @@ static bool recipe_lands_on(const struct clip_window *w, const float *const pos[
  * row by row (the major axis) out from P0 (the point's place), strictly between prev and N
  * (the next point's place), nearest the line first; the choice depends on the edge's data
  * only, so a triangle sharing the edge takes the same grid point.  False: none found. */
-/* Grid point Q for the point of recipe *r if neither sliver (prev-Q, Q-end against A-B; only
- * the centres in columns of viewport vp = x0, y0, x1, y1 when given) holds a pixel centre and
- * weights of the triangle's vertices land there; then *r and prev are Q's. */
-static bool try_grid_point_to(const struct clip_window *w, const float *const pos[3],
-                              const double A[2], const double B[2], double prev[2],
-                              const double Q[2], const double end[2], const double *vp,
-                              struct clip_recipe *r)
+/* *r made the recipe of grid point Q (weights of the triangle's vertices that land there);
+ * false when none does. */
+static bool grid_recipe(const struct clip_window *w, const float *const pos[3], const double Q[2],
+                        struct clip_recipe *r)
 {
     double l[3];
-    if (sliver_find(A, B, prev, Q, w->snap, vp, NULL) ||
-        sliver_find(A, B, Q, end, w->snap, vp, NULL) || !weights_at(w, pos, Q, l))
+    if (!weights_at(w, pos, Q, l))
         return false;
     struct clip_recipe t = *r;
     t.kind = CLIP_V_INNER;
@@ -836,16 +839,21 @@ static bool try_grid_point_to(const struct clip_window *w, const float *const po
     if (!recipe_lands_on(w, pos, &t, Q))
         return false;
     *r = t;
-    prev[0] = Q[0];
-    prev[1] = Q[1];
     return true;
 }
 
+/* Grid point Q for the point of recipe *r if neither sliver (prev-Q, Q-B against A-B) holds a
+ * pixel centre and grid_recipe finds its recipe; then *r and prev are Q's. */
 static bool try_grid_point(const struct clip_window *w, const float *const pos[3],
                            const double A[2], const double B[2], double prev[2],
                            const double Q[2], struct clip_recipe *r)
 {
-    return try_grid_point_to(w, pos, A, B, prev, Q, B, NULL, r);
+    if (sliver_holds_centre(A, B, prev, Q, w->snap) || sliver_holds_centre(A, B, Q, B, w->snap) ||
+        !grid_recipe(w, pos, Q, r))
+        return false;
+    prev[0] = Q[0];
+    prev[1] = Q[1];
+    return true;
 }
 
 /* A pixel centre exactly on the host's line A-B, where its tie rule decides, is in every
@@ -1316,14 +1324,21 @@ static bool place_edge_points(struct clip_build *b, const struct clip_draw *d, c
  * line (the boundary is linear in the triangle's homogeneous weights, and the projective map
  * takes lines to lines), and natively the host changes face there fragment by fragment, by the
  * direction it interpolates at each pixel centre.  The pieces' common edge runs between its
- * ends rounded to the host's grid (and moved along the triangle's edges by place_on_edge), up to
- * about 1/256 px off the line: a pixel centre between the two takes the other piece, and so the
- * other face (seeds 15052 and 16864 of generator 2, 96618 of generator 1: centres 0.001-0.005
- * px from a boundary).  Where a centre is there, the common edge a-b gets one more corner M,
- * a grid point near the line, where neither a-M nor M-b has a pixel centre on the wrong side
- * (within the viewport's columns).  Both pieces take M; each is drawn as a fan from a corner
- * from which every fan triangle keeps the triangle's winding (M, for the piece it bends
- * into), so together they cover what they covered.  M is interior: no other triangle has it. */
+ * ends rounded to the host's grid, and moved along the triangle's edges by place_on_edge (up
+ * to a tenth of a pixel where the edge is steep), so it passes off the line: a pixel centre
+ * between the two takes the other piece, and so the other face (seeds 15052 and 16864 of
+ * generator 2, 96618 of generator 1: centres 0.001-0.005 px from a boundary; three centres
+ * 0.02 px from one on test_clip_render's lit_flat sphere).  Where there are such centres the
+ * common edge a-b gets one more corner M, a grid point near the line, where a-M and M-b
+ * together have fewer of them (within the viewport's columns); the new edges are looked at
+ * again, against the same line, until none is left or no corner helps.  Both pieces take M;
+ * each is drawn as a fan from a corner from which every fan triangle keeps the triangle's
+ * winding (M, for the piece it bends into), so together they cover what they covered.  M is
+ * interior: no other triangle has it. */
+
+#define CLIP_BEND_CORNERS 32              /* pieces with more corners are left as they are */
+#define CLIP_BEND_MAX 16                  /* corners added to one triangle at most */
+#define CLIP_BEND_COUNT 64                /* centres counted per edge at most */
 
 /* The window position of a recipe's point, unrounded (in double from the triangle's
  * vertices: on the exact face boundary where the splitter put it).  False behind the eye. */
@@ -1358,7 +1373,8 @@ static bool fan_keeps_winding(const double (*V)[2], unsigned n, unsigned apex, d
 
 /* A corner for a polygon with M put after corner `after`: M itself when the fan from M keeps
  * the winding, else the first corner that does; -1 when none does.  V[] has room for the
- * polygon's count + 1 window positions; the polygon's own are in V[0..n-1]. */
+ * polygon's count + 1 window positions; the polygon's own are in V[0..n-1], and are again on
+ * return. */
 static int bent_apex(double (*V)[2], unsigned n, unsigned after, const double M[2],
                      double sign, double snap)
 {
@@ -1371,15 +1387,14 @@ static int bent_apex(double (*V)[2], unsigned n, unsigned after, const double M[
     for (unsigned k = 0; k <= n && apex < 0; k++)
         if (fan_keeps_winding((const double (*)[2])V, n + 1, k, sign, snap))
             apex = (int)k;
-    for (unsigned k = after + 1; k < n; k++)     /* V as it was */
+    for (unsigned k = after + 1; k < n; k++)
         memcpy(V[k], V[k + 1], sizeof V[0]);
     return apex;
 }
 
-#define CLIP_BEND_CORNERS 32              /* pieces with more corners are left as they are */
-
-/* The window positions (rounded) of piece p's corners into V; its winding's sign into *sign
- * (0: none, or a corner behind the eye or too far out for side()). */
+/* The window positions (rounded) of piece p's corners into V, its winding's sign into *sign;
+ * false when it has too many corners, one behind the eye or too far out for side(), or no
+ * area. */
 static bool piece_window(const struct clip_window *w, const float *const pos[3],
                          const struct clip_split *s, size_t p, double (*V)[2], double *sign)
 {
@@ -1398,13 +1413,14 @@ static bool piece_window(const struct clip_window *w, const float *const pos[3],
 }
 
 /* Piece p's edge from corner k to k + 1 and piece q's from corner kq to kq + 1, the same
- * boundary the other way round, exactly the line T0-T1, with pixel centre C on the wrong side:
- * a corner M for it (the recipe into the split, both polygons rewritten).  Returns 1 when
- * bent, 0 when left, -1 when out of memory. */
+ * boundary the other way round, on the line T0-T1 and with `wrong` centres on the wrong side
+ * (C the first found): a corner M for it that leaves fewer (the recipe into the split, both
+ * polygons rewritten, M's id into *id).  Returns 1 when bent, 0 when left, -1 when out of
+ * memory. */
 static int bend_boundary(const struct clip_window *w, const float *const pos[3],
                          struct clip_split *s, const double T0[2], const double T1[2],
-                         const double C[2], size_t p, unsigned k, size_t q, unsigned kq,
-                         const double vp[4])
+                         const double C[2], int wrong, size_t p, unsigned k, size_t q,
+                         unsigned kq, const double vp[4], unsigned *id)
 {
     double Vp[CLIP_BEND_CORNERS][2], Vq[CLIP_BEND_CORNERS][2], sp, sq;
     unsigned np = s->piece[p].count, nq = s->piece[q].count;
@@ -1414,7 +1430,7 @@ static int bend_boundary(const struct clip_window *w, const float *const pos[3],
     int major = fabs(T1[0] - T0[0]) >= fabs(T1[1] - T0[1]) ? 0 : 1, minor = 1 - major;
     if (T1[major] == T0[major])
         return 0;
-    double dir = T1[major] > T0[major] ? 1 : -1, g = 1 / w->snap;
+    double dir = Q1[major] > Q0[major] ? 1 : -1, g = 1 / w->snap;
     double slope = (T1[minor] - T0[minor]) / (T1[major] - T0[major]);
     /* Candidates row by row (the major axis) out from the centre found, the grid points
      * either side of the line, nearer first; within a pixel of it. */
@@ -1428,30 +1444,47 @@ static int bend_boundary(const struct clip_window *w, const float *const pos[3],
         if (line - fl > 0.5)
             cand[0] = fl + 1, cand[1] = fl;
         for (int c = 0; c < 2; c++) {
-            double M[2], prev[2] = { Q0[0], Q0[1] };
+            double M[2];
             M[major] = m;
             M[minor] = cand[c] * g;
+            int left = sliver_count(T0, T1, Q0, M, w->snap, vp, wrong, NULL);
+            if (left < wrong)
+                left += sliver_count(T0, T1, M, Q1, w->snap, vp, wrong - left, NULL);
             struct clip_recipe r = { .kind = CLIP_V_INNER };
-            if (!try_grid_point_to(w, pos, T0, T1, prev, M, Q1, vp, &r))
+            if (left >= wrong || !grid_recipe(w, pos, M, &r))
                 continue;
             int ap = bent_apex(Vp, np, k, M, sp, w->snap);
             int aq = ap < 0 ? -1 : bent_apex(Vq, nq, kq, M, sq, w->snap);
             if (aq < 0)
                 continue;
-            int id = clip_split_add_vertex(s, &r);
-            if (id < 0 || !clip_split_insert_corner(s, p, k, (unsigned)id, (unsigned)ap) ||
-                !clip_split_insert_corner(s, q, kq, (unsigned)id, (unsigned)aq))
+            int v = clip_split_add_vertex(s, &r);
+            if (v < 0 || !clip_split_insert_corner(s, p, k, (unsigned)v, (unsigned)ap) ||
+                !clip_split_insert_corner(s, q, kq, (unsigned)v, (unsigned)aq))
                 return -1;
+            *id = (unsigned)v;
             return 1;
         }
     }
     return 0;
 }
 
+/* The line an edge of vertices ia, ib lies on: from b->exact for the split's own vertices
+ * (the recipes before place_edge_points), else that of the corner bend_boundaries added. */
+static bool boundary_line(const struct clip_build *b, const struct clip_window *w,
+                          const float *const pos[3], unsigned ia, unsigned ib, double T0[2],
+                          double T1[2])
+{
+    if (ia >= b->nexact || ib >= b->nexact) {
+        const double *l = b->bend_line[(ia >= b->nexact ? ia : ib) - b->nexact];
+        memcpy(T0, l, 2 * sizeof *T0);
+        memcpy(T1, l + 2, 2 * sizeof *T1);
+        return true;
+    }
+    return exact_window(w, pos, &b->exact[ia], T0) && exact_window(w, pos, &b->exact[ib], T1);
+}
+
 /* Every boundary between two pieces of other faces, once each (from the piece that has it
- * from the lower vertex id to the higher); the points' exact positions from b->exact (the
- * recipes before place_edge_points), the corners added here left alone.  False when out of
- * memory. */
+ * from the lower vertex id to the higher).  False when out of memory. */
 static bool bend_boundaries(struct clip_build *b, const struct clip_draw *d,
                             const float *const pos[3])
 {
@@ -1459,20 +1492,21 @@ static bool bend_boundaries(struct clip_build *b, const struct clip_draw *d,
     const struct clip_window *w = d->window;
     const double vp[4] = { w->viewport[0], w->viewport[1], w->viewport[0] + w->viewport[2],
                            w->viewport[1] + w->viewport[3] };
+    unsigned bends = 0;
     for (size_t p = 0; p < s->npiece; p++) {
         for (unsigned k = 0; k < s->piece[p].count; k++) {
             const struct clip_piece *pc = &s->piece[p];
             unsigned ia = s->poly[pc->first + k], ib = s->poly[pc->first + (k + 1) % pc->count];
-            if (s->edge[pc->first + k] >= 0 || ia >= ib || ib >= b->nexact)
+            if (s->edge[pc->first + k] >= 0 || ia >= ib)
                 continue;
             double T0[2], T1[2], Q0[2], Q1[2], C[2];
+            int wrong;
             if (!recipe_window(w, pos, &s->v[ia], Q0) || !recipe_window(w, pos, &s->v[ib], Q1) ||
-                !exact_window(w, pos, &b->exact[ia], T0) ||
-                !exact_window(w, pos, &b->exact[ib], T1) ||
-                !sliver_find(T0, T1, Q0, Q1, w->snap, vp, C))
+                !boundary_line(b, w, pos, ia, ib, T0, T1) ||
+                !(wrong = sliver_count(T0, T1, Q0, Q1, w->snap, vp, CLIP_BEND_COUNT, C)))
                 continue;
             size_t q = SIZE_MAX;
-            unsigned kq = 0;
+            unsigned kq = 0, id = 0;
             for (size_t o = 0; o < s->npiece && q == SIZE_MAX; o++) {
                 const struct clip_piece *po = &s->piece[o];
                 if (o == p || !memcmp(po->face, pc->face, b->nunits))
@@ -1484,13 +1518,19 @@ static bool bend_boundaries(struct clip_build *b, const struct clip_draw *d,
                         break;
                     }
             }
-            if (q == SIZE_MAX)
+            if (q == SIZE_MAX || bends >= CLIP_BEND_MAX)
                 continue;
-            int bent = bend_boundary(w, pos, s, T0, T1, C, p, k, q, kq, vp);
+            if (!grow((void **)&b->bend_line, &b->cap_bend_line, bends + 1, sizeof *b->bend_line))
+                return false;
+            int bent = bend_boundary(w, pos, s, T0, T1, C, wrong, p, k, q, kq, vp, &id);
             if (bent < 0)
                 return false;
-            if (bent)
+            if (bent) {                   /* the new corner's edges lie on the same line */
+                double *l = b->bend_line[id - b->nexact];
+                l[0] = T0[0], l[1] = T0[1], l[2] = T1[0], l[3] = T1[1];
+                bends++;
                 k = (unsigned)-1;         /* piece p rewritten: its edges again from the first */
+            }
         }
     }
     return true;

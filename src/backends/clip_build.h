@@ -102,6 +102,8 @@ struct clip_build {
     size_t cap_used;
     struct clip_recipe *exact;        /* the split's vertices before they are placed */
     size_t cap_exact, nexact;
+    double (*bend_line)[4];           /* per corner bend_boundaries added: its line's ends */
+    size_t cap_bend_line;
     struct clip_memo *memo;           /* one cube unit: per vertex its last face coordinates */
     size_t cap_memo;
     uint32_t memo_stamp;              /* memo[i] is this draw's when memo[i].stamp == memo_stamp */

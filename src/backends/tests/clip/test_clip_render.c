@@ -33,6 +33,8 @@ struct tcase {
     int max_off;                  /* pixels allowed above tol off the seams (texel-boundary rounding) */
     const char *ref;              /* "raw" (default) or a backend name: the reference */
     int max_cover;                /* coverage pixels allowed to differ (0 but for split lines) */
+    bool faces_exact;             /* every pixel samples the host's face, seams too (no exact
+                                   * tie in the scene: bend_boundaries, clip_build.c) */
 };
 
 /* The cases.  tol 0 with NEAREST means the same texel; LINEAR's 1/255 is the host's own
@@ -41,21 +43,30 @@ struct tcase {
  * of a texel boundary may land one texel over (measured: 2 of 65536 pixels on the reflection
  * sphere, 0 elsewhere); those are allowed, at most 8 per image. */
 static const struct tcase cases[] = {
-    { "faces", "faces_nearest", "--scene faces --filter nearest", 0, 0, NULL, 0 },
-    { "faces", "faces_linear", "--scene faces --filter linear", 1, 0, NULL, 0 },
-    { "sphere", "sphere_reflect_nearest", "--scene sphere --texgen reflect --filter nearest", 0, 8, NULL, 0 },
-    { "sphere", "sphere_reflect_linear", "--scene sphere --texgen reflect --filter linear", 1, 0, NULL, 0 },
-    { "sphere", "sphere_normal_nearest", "--scene sphere --texgen normal --filter nearest", 0, 8, NULL, 0 },
-    { "sphere", "sphere_normal_linear", "--scene sphere --texgen normal --filter linear", 1, 0, NULL, 0 },
-    { "sphere", "sphere_explicit", "--scene sphere --texgen explicit --filter linear", 1, 0, NULL, 0 },
-    { "sphere", "sphere_arrays", "--scene sphere --path arrays --filter linear", 1, 0, NULL, 0 },
+    { "faces", "faces_nearest", "--scene faces --filter nearest", 0, 0, NULL, 0, true },
+    { "faces", "faces_linear", "--scene faces --filter linear", 1, 0, NULL, 0, true },
+    { "sphere", "sphere_reflect_nearest", "--scene sphere --texgen reflect --filter nearest", 0, 8, NULL, 0, true },
+    { "sphere", "sphere_reflect_linear", "--scene sphere --texgen reflect --filter linear", 1, 0, NULL, 0, true },
+    { "sphere", "sphere_normal_nearest", "--scene sphere --texgen normal --filter nearest", 0, 8, NULL, 0, false },
+    { "sphere", "sphere_normal_linear", "--scene sphere --texgen normal --filter linear", 1, 0, NULL, 0, false },
+    { "sphere", "sphere_explicit", "--scene sphere --texgen explicit --filter linear", 1, 0, NULL, 0, true },
+    { "sphere", "sphere_arrays", "--scene sphere --path arrays --filter linear", 1, 0, NULL, 0, true },
+    /* The benchmark's sphere (scripts/bench-clip), turned: a frame's face boundaries pass
+     * within 0.001 px of a pixel centre here and there, and the pieces' edges, whose ends lie
+     * on the host's grid, must still leave every centre on its face's side (measured before
+     * bend_boundaries: 1-2 pixels of another face per frame, at the seams).  Normal-map
+     * spheres are not exact: seen head-on their boundaries run through pixel centres exactly,
+     * where the host's float interpolation picks the face (9 pixels of sphere_normal_*). */
+    { "sphere", "sphere_turned_3", "--scene sphere --tess 64 --size 512x512 --texgen reflect --filter linear --spin --frames 3", 1, 0, NULL, 0, true },
+    { "sphere", "sphere_turned_arrays_12", "--scene sphere --tess 64 --size 512x512 --texgen reflect --filter linear --path arrays --spin --frames 12", 1, 0, NULL, 0, true },
+    { "sphere", "sphere_turned_25", "--scene sphere --tess 64 --size 512x512 --texgen reflect --filter nearest --spin --frames 25", 0, 8, NULL, 0, true },
     /* GL_QUADS from a display list or glDrawElements: llvmpipe splits them along 1-3, from
      * glBegin or glDrawArrays along 0-2; clip follows where the front end says a draw came
      * from (cs_emu_prims.source, emu.h). */
-    { "source", "quads_display_list", "--scene sphere --path list --filter linear", 1, 0, NULL, 0 },
-    { "source", "quads_elements_list_flat", "--scene sphere --tess 8 --path list --shade flat --filter linear", 1, 4, NULL, 0 },
-    { "prims", "every_mode_arrays", "--scene prims --path arrays --filter linear", 1, 0, NULL, 0 },
-    { "prims", "every_mode_list", "--scene prims --path list --filter linear", 1, 0, NULL, 0 },
+    { "source", "quads_display_list", "--scene sphere --path list --filter linear", 1, 0, NULL, 0, true },
+    { "source", "quads_elements_list_flat", "--scene sphere --tess 8 --path list --shade flat --filter linear", 1, 4, NULL, 0, true },
+    { "prims", "every_mode_arrays", "--scene prims --path arrays --filter linear", 1, 0, NULL, 0, true },
+    { "prims", "every_mode_list", "--scene prims --path list --filter linear", 1, 0, NULL, 0, true },
     /* Polygon modes draw edges and vertices, with edge flags: the split keeps the primitive's
      * boundary edges (flag as given) and its vertices, nothing of its own.  (On the prims
      * scene's grid some edges lie exactly in a boundary plane; a LINE-mode edge there samples the
@@ -63,57 +74,57 @@ static const struct tcase cases[] = {
     /* A line split at a face boundary is two lines meeting at the split point, which the host
      * rasterizes with its own end rule: a pixel or two there may be drawn differently, and a
      * pixel of another face may show (measured: 4 pixels, 3 of them off the detected seams). */
-    { "prims", "polygon_mode_line", "--scene sphere --polymode line --filter linear", 1, 0, NULL, 8 },
-    { "prims", "polygon_mode_point", "--scene prims --polymode point --filter linear", 1, 0, NULL, 0 },
-    { "prims", "polygon_mode_point_sphere", "--scene sphere --polymode point --filter linear", 1, 0, NULL, 0 },
-    { "prims", "quadstrip", "--scene sphere --prim quadstrip --filter linear", 1, 0, NULL, 0 },
-    { "prims", "tristrip", "--scene sphere --prim tristrip --filter linear", 1, 0, NULL, 0 },
-    { "prims", "triangles", "--scene sphere --prim tris --filter linear", 1, 0, NULL, 0 },
-    { "prims", "polygons", "--scene sphere --prim polygon --filter linear", 1, 0, NULL, 0 },
-    { "prims", "fans", "--scene sphere --prim fan --filter linear", 1, 0, NULL, 0 },
-    { "prims", "grid_texcoord3", "--scene grid --tess 24 --filter linear", 1, 0, NULL, 0 },
-    { "prims", "every_mode", "--scene prims --filter linear", 1, 0, NULL, 0 },
-    { "prims", "every_mode_flat", "--scene prims --filter linear --shade flat", 1, 0, NULL, 0 },
-    { "prims", "lines_points", "--scene lines --filter linear", 1, 0, NULL, 0 },
+    { "prims", "polygon_mode_line", "--scene sphere --polymode line --filter linear", 1, 0, NULL, 8, false },
+    { "prims", "polygon_mode_point", "--scene prims --polymode point --filter linear", 1, 0, NULL, 0, true },
+    { "prims", "polygon_mode_point_sphere", "--scene sphere --polymode point --filter linear", 1, 0, NULL, 0, true },
+    { "prims", "quadstrip", "--scene sphere --prim quadstrip --filter linear", 1, 0, NULL, 0, true },
+    { "prims", "tristrip", "--scene sphere --prim tristrip --filter linear", 1, 0, NULL, 0, true },
+    { "prims", "triangles", "--scene sphere --prim tris --filter linear", 1, 0, NULL, 0, true },
+    { "prims", "polygons", "--scene sphere --prim polygon --filter linear", 1, 0, NULL, 0, true },
+    { "prims", "fans", "--scene sphere --prim fan --filter linear", 1, 0, NULL, 0, true },
+    { "prims", "grid_texcoord3", "--scene grid --tess 24 --filter linear", 1, 0, NULL, 0, true },
+    { "prims", "every_mode", "--scene prims --filter linear", 1, 0, NULL, 0, true },
+    { "prims", "every_mode_flat", "--scene prims --filter linear --shade flat", 1, 0, NULL, 0, true },
+    { "prims", "lines_points", "--scene lines --filter linear", 1, 0, NULL, 0, false },
     /* No depth test, blending: the primitives' order shows, and clip keeps it.  Two layers
      * blended, each within 1/255: 2/255. */
-    { "units", "order_kept_blended", "--scene sphere --blend --filter linear", 2, 0, NULL, 0 },
-    { "units", "order_kept_blended_prims", "--scene prims --blend --filter linear", 1, 0, NULL, 0 },
-    { "units", "two_cube_units", "--scene sphere --unit1 cube --filter linear", 1, 0, NULL, 0 },
-    { "units", "two_cube_units_explicit", "--scene prims --unit1 cube --filter linear", 1, 0, NULL, 0 },
-    { "units", "beside_2d", "--scene sphere --unit1 2d --filter linear", 1, 0, NULL, 0 },
-    { "units", "beside_objlinear", "--scene sphere --unit1 objlinear --filter linear", 1, 0, NULL, 0 },
-    { "units", "beside_spheremap", "--scene sphere --unit1 spheremap --filter linear", 1, 0, NULL, 0 },
-    { "units", "texture_matrix", "--scene sphere --texmatrix rot --filter linear", 1, 0, NULL, 0 },
-    { "light", "lit_sphere_64", "--scene sphere --tess 64 --light on,spec --filter linear", 1, 0, NULL, 0 },
-    { "light", "lit_sphere_8", "--scene sphere --tess 8 --light on,spec --filter linear", 1, 0, NULL, 0 },
-    { "light", "lit_separate_specular", "--scene sphere --tess 8 --light on,sep --filter linear", 1, 0, NULL, 0 },
-    { "light", "lit_local_positional", "--scene sphere --tess 8 --light on,spec,local,pos --filter linear", 1, 0, NULL, 0 },
-    { "light", "lit_spot", "--scene sphere --tess 8 --light on,spot --filter linear", 1, 0, NULL, 0 },
+    { "units", "order_kept_blended", "--scene sphere --blend --filter linear", 2, 0, NULL, 0, true },
+    { "units", "order_kept_blended_prims", "--scene prims --blend --filter linear", 1, 0, NULL, 0, true },
+    { "units", "two_cube_units", "--scene sphere --unit1 cube --filter linear", 1, 0, NULL, 0, false },
+    { "units", "two_cube_units_explicit", "--scene prims --unit1 cube --filter linear", 1, 0, NULL, 0, false },
+    { "units", "beside_2d", "--scene sphere --unit1 2d --filter linear", 1, 0, NULL, 0, true },
+    { "units", "beside_objlinear", "--scene sphere --unit1 objlinear --filter linear", 1, 0, NULL, 0, true },
+    { "units", "beside_spheremap", "--scene sphere --unit1 spheremap --filter linear", 1, 0, NULL, 0, true },
+    { "units", "texture_matrix", "--scene sphere --texmatrix rot --filter linear", 1, 0, NULL, 0, true },
+    { "light", "lit_sphere_64", "--scene sphere --tess 64 --light on,spec --filter linear", 1, 0, NULL, 0, true },
+    { "light", "lit_sphere_8", "--scene sphere --tess 8 --light on,spec --filter linear", 1, 0, NULL, 0, true },
+    { "light", "lit_separate_specular", "--scene sphere --tess 8 --light on,sep --filter linear", 1, 0, NULL, 0, true },
+    { "light", "lit_local_positional", "--scene sphere --tess 8 --light on,spec,local,pos --filter linear", 1, 0, NULL, 0, true },
+    { "light", "lit_spot", "--scene sphere --tess 8 --light on,spot --filter linear", 1, 0, NULL, 0, true },
     /* Two-sided: the host's culling picks each piece's side; a piece of a triangle seen almost
      * edge-on can come out of the other sign than the whole (its area is rounding): a pixel
      * or two on the silhouette (measured: 0 on llvmpipe, 1 on softpipe). */
-    { "light", "lit_two_sided", "--scene cup --tess 8 --light on,spec,two --filter linear", 1, 2, NULL, 0 },
-    { "light", "lit_color_material", "--scene sphere --tess 8 --light on,cm,spec --filter linear", 1, 0, NULL, 0 },
-    { "light", "lit_normalize", "--scene sphere --tess 8 --light on,spec,normalize --filter linear", 1, 0, NULL, 0 },
+    { "light", "lit_two_sided", "--scene cup --tess 8 --light on,spec,two --filter linear", 1, 2, NULL, 0, true },
+    { "light", "lit_color_material", "--scene sphere --tess 8 --light on,cm,spec --filter linear", 1, 0, NULL, 0, true },
+    { "light", "lit_normalize", "--scene sphere --tess 8 --light on,spec,normalize --filter linear", 1, 0, NULL, 0, false },
     /* Flat shading makes colour jump across edges, so the owner of a pixel centred within
      * rounding of a split edge shows: the host rasterizes the split edge p-m-q with m snapped to
      * its subpixel grid, not the straight p-q (measured: at most 1 pixel per image). */
-    { "light", "lit_flat", "--scene sphere --tess 8 --light on,spec --shade flat --filter linear", 1, 4, NULL, 0 },
-    { "light", "lit_flat_quads_inside", "--scene sphere --tess 8 --light on --shade flat --filter linear", 1, 4, NULL, 0 },
+    { "light", "lit_flat", "--scene sphere --tess 8 --light on,spec --shade flat --filter linear", 1, 4, NULL, 0, true },
+    { "light", "lit_flat_quads_inside", "--scene sphere --tess 8 --light on --shade flat --filter linear", 1, 4, NULL, 0, true },
     /* Evaluators: the front end evaluates the meshes and draws them as Mesa's own
      * glEvalMesh2 does (its triangulation), so clip's pieces interpolate as the host's would. */
-    { "eval", "teapot", "--scene teapot --tess 8 --filter linear", 1, 0, NULL, 0 },
-    { "eval", "lit_teapot", "--scene teapot --tess 8 --light on,spec --filter linear", 1, 0, NULL, 0 },
+    { "eval", "teapot", "--scene teapot --tess 8 --filter linear", 1, 0, NULL, 0, true },
+    { "eval", "lit_teapot", "--scene teapot --tess 8 --light on,spec --filter linear", 1, 0, NULL, 0, true },
     /* The third of three identical frames: drawn from the runs kept for identical draws
      * (clip_cache.h) — the same images. */
-    { "cache", "cached_sphere", "--scene sphere --filter nearest --frames 3", 0, 8, NULL, 0 },
-    { "cache", "cached_lit_cup_two_sided", "--scene cup --tess 8 --light on,spec,two --filter linear --frames 3", 1, 0, NULL, 0 },
-    { "cache", "cached_prims_flat", "--scene prims --shade flat --filter linear --frames 3", 1, 0, NULL, 0 },
-    { "cache", "cached_teapot", "--scene teapot --tess 8 --filter linear --frames 3", 1, 0, NULL, 0 },
-    { "cache", "cached_display_list", "--scene sphere --path list --unit1 spheremap --filter linear --frames 3", 1, 0, NULL, 0 },
+    { "cache", "cached_sphere", "--scene sphere --filter nearest --frames 3", 0, 8, NULL, 0, true },
+    { "cache", "cached_lit_cup_two_sided", "--scene cup --tess 8 --light on,spec,two --filter linear --frames 3", 1, 0, NULL, 0, true },
+    { "cache", "cached_prims_flat", "--scene prims --shade flat --filter linear --frames 3", 1, 0, NULL, 0, true },
+    { "cache", "cached_teapot", "--scene teapot --tess 8 --filter linear --frames 3", 1, 0, NULL, 0, true },
+    { "cache", "cached_display_list", "--scene sphere --path list --unit1 spheremap --filter linear --frames 3", 1, 0, NULL, 0, true },
     { "units", "texture_matrix_negative_q", "--scene sphere --texmatrix negq --filter linear", 1, 0,
-      "native", 0 },
+      "native", 0, true },
 };
 
 static const char *launcher, *render;
@@ -266,12 +277,13 @@ static bool check_case(const struct tcase *t, const char *dir)
         }
         coverage += memcmp(r.white[0].p + 4 * i, r.white[1].p + 4 * i, 4) != 0;
     }
-    bool ok = above <= t->max_off && off_seam <= t->max_cover && coverage <= t->max_cover;
+    bool ok = above <= t->max_off && off_seam <= t->max_cover && coverage <= t->max_cover &&
+              (!t->faces_exact || mismatch == 0);
     printf("%s %s: off the seams max %d/255 (tol %d), %d px above tol (allowed %d); "
-           "faces differ at %d px (%d off a seam; %d seam px); coverage differs at %d px "
-           "(allowed %d)\n",
+           "faces differ at %d px (%d off a seam; %d seam px; allowed %s); coverage differs "
+           "at %d px (allowed %d)\n",
            ok ? "ok  " : "FAIL", t->name, maxd, t->tol, above, t->max_off, mismatch, off_seam,
-           seams, coverage, t->max_cover);
+           seams, t->faces_exact ? "0" : "at seams", coverage, t->max_cover);
     free(exempt);
     for (int k = 0; k < 2; k++) {
         free(r.pat[k].p);
