@@ -43,9 +43,23 @@ void clip_face_coords(int face, const double d[3], bool centre, GLfloat out[4])
  * texels (MAG_FILTER NEAREST, MIN_FILTER NEAREST or NEAREST_MIPMAP_*), the exact s = 1/2 may
  * move by anything under half a texel of every level without changing which texel it takes:
  * there the bias is a quarter texel of the base level.  LINEAR weights would move with it, so
- * with any LINEAR filter the bias stays 2^-17 (clip_tie_bias). */
+ * with any LINEAR filter the bias stays 2^-17 (clip_tie_bias).
+ * A component also counts as 0 over a primitive when at every vertex it is within
+ * CLIP_TIE_TINY (2^-48) of the primitive's largest component (clip_build.c, tiny_axes), though
+ * at some vertex it is not within CLIP_TIE_ZERO of that vertex's own: a direction that nearly
+ * vanishes there, e.g. a sphere's equator under NORMAL_MAP on T with S and R the current
+ * -1.5e-32 and 6.1e-17 (its pole's normal), where r is the major axis.  llvmpipe computes
+ * s = sc * (0.5/|ma|) + 0.5 per fragment in float (gallivm lp_build_cube_lookup), which is
+ * 1/2 exactly whenever |sc| <= 2^-25 |ma| (measured, NEAREST 8x8, |ma| = 1: sc = -2^-25
+ * samples the upper texel, one ulp beyond it the lower): with such a component, everywhere
+ * but where |ma| < 2^-23 of the largest component, a sliver far under the 1/256-pixel grid of
+ * any primitive under 2^12 pixels.  The exact s there is a hair below 1/2 (on -Y, tc = -r),
+ * where the host's division s'/q' of our coordinates rounds to either texel (seed 15008: 26
+ * pixels a texel row off on +-Y before).  The bias still goes only to the vertices within
+ * CLIP_TIE_ZERO of their |ma| (face_coords). */
 #define CLIP_TIE_BIAS (1.0 / 131072.0)
 #define CLIP_TIE_ZERO (1.0 / 1048576.0)
+#define CLIP_TIE_TINY (1.0 / 281474976710656.0)
 
 double clip_tie_bias(GLenum min_filter, GLenum mag_filter, int width)
 {
@@ -291,14 +305,55 @@ static bool all_zero(const struct clip_build *b, const struct clip_draw *d, cons
     return true;
 }
 
+/* Of the axes in `cand` (clip_zero_bits' layout, axis bits only), those whose component is
+ * within CLIP_TIE_TINY of the primitive's largest component (over all its vertices and axes)
+ * at every vertex of idx[0..n-1] (first..first+n-1 when idx is NULL).  See CLIP_TIE_TINY. */
+static uint32_t tiny_axes(const struct clip_build *b, const struct clip_draw *d, const size_t *idx,
+                          size_t first, size_t n, uint32_t cand)
+{
+    uint32_t tiny = 0;
+    for (unsigned k = 0; k < b->nunits; k++) {
+        unsigned c = cand >> (4 * k) & 7u;
+        if (!c)
+            continue;
+        float big = 0, comp[3] = { 0, 0, 0 };
+        for (size_t i = 0; i < n; i++) {
+            const float *x = vdir(b, d, idx ? idx[i] : first + i) + 3 * k;
+            for (int j = 0; j < 3; j++) {
+                big = max_mag(big, fabsf(x[j]));
+                comp[j] = max_mag(comp[j], fabsf(x[j]));
+            }
+        }
+        for (int j = 0; j < 3; j++)
+            if ((c >> j & 1u) && comp[j] <= (float)CLIP_TIE_TINY * big)
+                tiny |= 1u << (4 * k + (unsigned)j);
+    }
+    return tiny;
+}
+
+/* What of the axes counts as zero over a primitive (clip_build::tie_ok, in clip_zero_bits'
+ * layout): the bits zero at every vertex (all-zero directions too), and the axes zero at some
+ * vertex that tiny_axes finds tiny at all (an axis tiny at every vertex is zero at the one of
+ * the largest component, so no other axis can be). */
+static uint32_t tie_zero(const struct clip_build *b, const struct clip_draw *d, const size_t *idx,
+                         size_t first, size_t n)
+{
+    uint32_t all = UINT32_MAX, some = 0;
+    for (size_t i = 0; i < n; i++) {
+        uint32_t z = vzero(b, d, idx ? idx[i] : first + i);
+        all &= z;
+        some |= z;
+    }
+    uint32_t cand = some & ~all & 0x77777777u;
+    return cand ? all | tiny_axes(b, d, idx, first, n, cand) : all;
+}
+
 /* clip_build::tie_ok for the primitive about to be put: of vertices idx[0..n-1], or
- * first..first+n-1 when idx is NULL, the axes zero at every one, per unit. */
+ * first..first+n-1 when idx is NULL, the axes zero over it (tie_zero), per unit. */
 static void set_tie_ok(struct clip_build *b, const struct clip_draw *d, const size_t *idx,
                        size_t first, size_t n)
 {
-    uint32_t ok = UINT32_MAX;
-    for (size_t i = 0; i < n; i++)
-        ok &= vzero(b, d, idx ? idx[i] : first + i);
+    uint32_t ok = tie_zero(b, d, idx, first, n);
     for (unsigned k = 0; k < b->nunits; k++)
         b->tie_ok[k] = (unsigned char)(ok >> (4 * k) & 7u);
 }
@@ -2131,9 +2186,7 @@ static bool whole(struct walk *w, GLenum mode, size_t first, size_t count, bool 
     if (!*done || w->mark)
         return true;
     bool centre[CLIP_MAX_UNITS];
-    uint32_t zero = UINT32_MAX;           /* what is zero at every vertex (set_tie_ok's) */
-    for (size_t i = first; i < first + count; i++)
-        zero &= vzero(b, d, i);
+    uint32_t zero = tie_zero(b, d, NULL, first, count);    /* (set_tie_ok's) */
     for (unsigned k = 0; k < b->nunits; k++) {
         if (face[k] < 0)
             face[k] = (signed char)cs_cube_select_f(vdir(b, d, first) + 3 * k, NULL, NULL);

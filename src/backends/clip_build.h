@@ -80,7 +80,8 @@ struct clip_build {
     bool cpu_is_host;                 /* CPU runs need no state of their own: merge them */
     unsigned char facing;             /* internal: of the primitive being built */
     /* internal: per unit, the axes (bit j) whose direction component is 0 at every vertex of
-     * the primitive being put, where a tie bias may apply (clip_build.c, CLIP_TIE_BIAS) */
+     * the primitive being put, or tiny beside its largest component at every one, where a tie
+     * bias may apply (clip_build.c, CLIP_TIE_BIAS, CLIP_TIE_TINY) */
     unsigned char tie_ok[CLIP_MAX_UNITS];
     /* Results of clip_build_run, valid until the next call. */
     struct clip_run *run;

@@ -233,6 +233,64 @@ static void test_points(struct clip_build *b)
     CHECK(seen == 6, "6 points drawn, got %zu", seen);
 }
 
+/* The tie bias over a primitive whose component is tiny at every vertex but whose direction
+ * nearly vanishes at one (clip_build.c, CLIP_TIE_TINY): a sphere's equator under NORMAL_MAP on
+ * T with S and R the current -1.5e-32 and 6.1e-17 (seed 15008).  llvmpipe's float
+ * s = sc * (0.5/|ma|) + 0.5 is 1/2 there but in a sliver at the equator, and NEAREST takes the
+ * upper texel; so every +-Y vertex not at the sliver must carry the bias in both s' and t'
+ * (on -Y, tc = -r: the exact t is a hair below 1/2).  And a pole's (x, z of 1e-17 at one
+ * vertex only, 0.3 elsewhere) must not: its s there stays 1/2. */
+static void test_tiny_ties(struct clip_build *b)
+{
+    const float x = -1.5e-32f, r = 6.1e-17f, y = 0.38268343f;
+    double bias = clip_tie_bias(GL_NEAREST, GL_NEAREST, 8);
+    b->tie_bias[0] = bias;
+    for (int side = 0; side < 2; side++) {
+        float sy = side ? y : -y;
+        vertex(0, 0, 0, x, 0, r);                       /* the equator: r is the major axis */
+        vertex(1, 4, side ? 3 : -3, x, sy, r);
+        vertex(2, -4, side ? 3 : -3, x, sy, r);
+        struct clip_draw d = draw_of(GL_TRIANGLES, 3);
+        CHECK(clip_build_run(b, &d), "out of memory");
+        size_t seen = 0;
+        for (size_t k = 0; k < b->nrun; k++) {
+            const struct clip_run *run = &b->run[k];
+            if (run->face[0] != (side ? CS_FACE_POS_Y : CS_FACE_NEG_Y))
+                continue;
+            for (size_t i = 0; i < run->n; i++) {
+                const GLfloat *t = run->v[i].tex[0];
+                if (!(t[3] > 1e-3f))                    /* the split's vertices, |ma| = r */
+                    continue;
+                seen++;
+                CHECK(t[0] / t[3] >= 0.5 + 0.99 * bias && t[1] / t[3] >= 0.5 + 0.99 * bias,
+                      "%s vertex (%g, %g): (s, t) = (%.9g, %.9g), not biased by %g above 1/2",
+                      side ? "+Y" : "-Y", run->v[i].pos[0], run->v[i].pos[1], t[0] / t[3],
+                      t[1] / t[3], bias);
+            }
+        }
+        CHECK(seen >= 2, "%s: the two vertices off the equator drawn on it: %zu",
+              side ? "+Y" : "-Y", seen);
+    }
+    vertex(0, 0, 0, 1e-17f, 1, 1e-17f);                 /* a pole */
+    vertex(1, 4, 3, 0.3f, 0.9f, 0.1f);
+    vertex(2, -4, 3, -0.2f, 0.9f, 0.3f);
+    struct clip_draw d = draw_of(GL_TRIANGLES, 3);
+    CHECK(clip_build_run(b, &d), "out of memory");
+    size_t seen = 0;
+    for (size_t k = 0; k < b->nrun; k++)
+        for (size_t i = 0; i < b->run[k].n; i++) {
+            const GLfloat *t = b->run[k].v[i].tex[0];
+            if (b->run[k].v[i].pos[0] != 0 || b->run[k].v[i].pos[1] != 0)
+                continue;
+            seen++;
+            CHECK(fabs(t[0] / t[3] - 0.5) < 1e-6 && fabs(t[1] / t[3] - 0.5) < 1e-6,
+                  "the pole: (s, t) = (%.9g, %.9g), the exact (1/2, 1/2) without a bias",
+                  t[0] / t[3], t[1] / t[3]);
+        }
+    CHECK(seen == 1, "the pole's vertex drawn once: %zu", seen);
+    b->tie_bias[0] = 0;
+}
+
 int main(void)
 {
     struct clip_build b = { .nunits = 1, .unit = { 0 } };
@@ -242,6 +300,7 @@ int main(void)
     test_edge_flags(&b);
     test_flat_colour(&b);
     test_points(&b);
+    test_tiny_ties(&b);
     clip_build_free(&b);
     return check_done("test_clip_build");
 }
