@@ -60,6 +60,15 @@ void clip_face_coords(int face, const double d[3], bool centre, GLfloat out[4])
 #define CLIP_TIE_BIAS (1.0 / 131072.0)
 #define CLIP_TIE_ZERO (1.0 / 1048576.0)
 #define CLIP_TIE_TINY (1.0 / 281474976710656.0)
+/* CLIP_TIE_NEAR: with NEAREST texels only, sc (tc) small beside |ma| at every vertex, of one
+ * sign, though not zero: its exact s lies within a quarter texel of 1/2, on sc's side, but
+ * s' = (sc + |ma|)/2 carries sc in its last bits when |ma| is large, and the host's division
+ * s'/q' of our coordinates falls on either texel (seed 79132 of generator 1: a near-singular
+ * modelview made REFLECTION_MAP's x up to 1e7 beside T and R of 0.47 and 0.83, 42 pixels
+ * of the other texel).  The quarter-texel bias then goes to sc's side, up where the host's
+ * s is 1/2 exactly (|sc| <= 2^-25 |ma|, measured: CLIP_TIE_HOST_HALF): the same texel as
+ * the spec's and the host's (clip_build.c, near_axes, face_coords). */
+#define CLIP_TIE_HOST_HALF (1.0 / 33554432.0)
 
 double clip_tie_bias(GLenum min_filter, GLenum mag_filter, int width)
 {
@@ -100,8 +109,8 @@ static void tie_axes(const double m[16], unsigned char tie[2])
     }
 }
 
-static inline void face_coords(const double m[16], const unsigned char tie[2], double bias,
-                               const double d[3], bool centre, GLfloat out[4])
+static inline void face_coords(const double m[16], const unsigned char axes[2], unsigned ok,
+                               double bias, const double d[3], bool centre, GLfloat out[4])
 {
     if (centre) {
         out[0] = out[1] = 0.5f;
@@ -112,8 +121,15 @@ static inline void face_coords(const double m[16], const unsigned char tie[2], d
     double q = m[3] * d[0] + m[7] * d[1] + m[11] * d[2];
     for (int row = 0; row < 2; row++) {
         double v = m[row] * d[0] + m[4 + row] * d[1] + m[8 + row] * d[2];
-        unsigned t = tie[row];
-        if (t == 1u || t == 2u || t == 4u) {     /* a face's matrix: one axis (j = 0, 1, 2) */
+        unsigned t = axes[row] & ok & 7u, near = axes[row] & ok >> 4;
+        if (near == 1u || near == 2u || near == 4u) {
+            /* Small beside |ma| (CLIP_TIE_NEAR): towards sc's side, or up where the host's
+             * s = sc (0.5/|ma|) + 0.5 is 1/2 exactly. */
+            if (fabs(d[near == 1u ? 0 : near == 2u ? 1 : 2]) <= 2 * bias * fabs(q)) {
+                double sc = 2 * v - q;
+                v += (sc < 0 && -sc > CLIP_TIE_HOST_HALF * fabs(q) ? -bias : bias) * q;
+            }
+        } else if (t == 1u || t == 2u || t == 4u) {     /* a face's matrix: one axis (j = 0, 1, 2) */
             if (fabs(d[t == 1u ? 0 : t == 2u ? 1 : 2]) <= CLIP_TIE_ZERO * fabs(q))
                 v += bias * q;
         } else {
@@ -348,14 +364,53 @@ static uint32_t tie_zero(const struct clip_build *b, const struct clip_draw *d, 
     return cand ? all | tiny_axes(b, d, idx, first, n, cand) : all;
 }
 
+/* Of unit k's axes not in `zero`, those small beside |ma| over the primitive (CLIP_TIE_NEAR):
+ * with NEAREST texels only (a quarter-texel bias), at every vertex within a quarter of
+ * 2 bias of the vertex's largest component (its pieces' corners, interpolations of them, may
+ * have a smaller one), and of one sign at all (so of one side of s = 1/2 on each face). */
+static unsigned near_axes(const struct clip_build *b, const struct clip_draw *d, const size_t *idx,
+                          size_t first, size_t n, unsigned k, unsigned zero)
+{
+    if (!(b->tie_bias[k] > CLIP_TIE_BIAS))
+        return 0;
+    float lim = (float)(0.5 * b->tie_bias[k]);
+    unsigned cand = 7u & ~zero, pos = 0, neg = 0;
+    for (size_t i = 0; i < n && cand; i++) {
+        const float *x = vdir(b, d, idx ? idx[i] : first + i) + 3 * k;
+        float m = max_mag(fabsf(x[0]), max_mag(fabsf(x[1]), fabsf(x[2])));
+        for (unsigned j = 0; j < 3; j++) {
+            if (!(cand >> j & 1u))
+                continue;
+            if (!(fabsf(x[j]) <= lim * m))
+                cand &= ~(1u << j);
+            else if (x[j] > 0)
+                pos |= 1u << j;
+            else if (x[j] < 0)
+                neg |= 1u << j;
+        }
+    }
+    return cand & ~(pos & neg);
+}
+
 /* clip_build::tie_ok for the primitive about to be put: of vertices idx[0..n-1], or
- * first..first+n-1 when idx is NULL, the axes zero over it (tie_zero), per unit. */
+ * first..first+n-1 when idx is NULL, per unit the axes zero over it (tie_zero) and, in bits
+ * 4-6, those small beside |ma| (near_axes); zero's all-zero bit into *zero when given. */
+static void set_tie_ok_zero(struct clip_build *b, const struct clip_draw *d, const size_t *idx,
+                            size_t first, size_t n, uint32_t *zero)
+{
+    uint32_t ok = tie_zero(b, d, idx, first, n);
+    for (unsigned k = 0; k < b->nunits; k++) {
+        unsigned z = ok >> (4 * k) & 7u;
+        b->tie_ok[k] = (unsigned char)(z | near_axes(b, d, idx, first, n, k, z) << 4);
+    }
+    if (zero)
+        *zero = ok;
+}
+
 static void set_tie_ok(struct clip_build *b, const struct clip_draw *d, const size_t *idx,
                        size_t first, size_t n)
 {
-    uint32_t ok = tie_zero(b, d, idx, first, n);
-    for (unsigned k = 0; k < b->nunits; k++)
-        b->tie_ok[k] = (unsigned char)(ok >> (4 * k) & 7u);
+    set_tie_ok_zero(b, d, idx, first, n, NULL);
 }
 
 /* What of a vertex a run sends (clip_emit reads no other field of a run's vertices): the
@@ -404,8 +459,7 @@ put_orig_inline(const struct clip_build *b, const struct clip_draw *d, const str
         } else {
             const float *x = vdir(b, d, i);
             double dd[3] = { x[0], x[1], x[2] };
-            const unsigned char tie[2] = { r->tie[0][0] & ok, r->tie[0][1] & ok };
-            face_coords(r->proj[0], tie, b->tie_bias[0], dd, centre[0], t);
+            face_coords(r->proj[0], r->tie[0], ok, b->tie_bias[0], dd, centre[0], t);
             *m = (struct clip_memo){ b->memo_stamp, r->face[0], centre[0], ok,
                                      { t[0], t[1], t[2], t[3] } };
         }
@@ -416,8 +470,8 @@ put_orig_inline(const struct clip_build *b, const struct clip_draw *d, const str
     const float *x = vdir(b, d, i);
     for (unsigned k = 0; k < b->nunits; k++, x += 3) {
         double dd[3] = { x[0], x[1], x[2] };
-        const unsigned char tie[2] = { r->tie[k][0] & b->tie_ok[k], r->tie[k][1] & b->tie_ok[k] };
-        face_coords(r->proj[k], tie, b->tie_bias[k], dd, centre[k], o->tex[b->unit[k]]);
+        face_coords(r->proj[k], r->tie[k], b->tie_ok[k], b->tie_bias[k], dd, centre[k],
+                    o->tex[b->unit[k]]);
     }
     if (edge >= 0)
         o->edge = (GLfloat)edge;
@@ -523,8 +577,7 @@ gen_faces(const struct clip_build *b, const struct clip_run *r, double dir[][3],
 {
     for (unsigned k = 0; k < b->nunits; k++) {
         GLfloat *t = o->tex[b->unit[k]];
-        const unsigned char tie[2] = { r->tie[k][0] & b->tie_ok[k], r->tie[k][1] & b->tie_ok[k] };
-        face_coords(r->proj[k], tie, b->tie_bias[k], dir[k], centre[k], t);
+        face_coords(r->proj[k], r->tie[k], b->tie_ok[k], b->tie_bias[k], dir[k], centre[k], t);
         if (back)
             memcpy(back->tex[b->unit[k]], t, sizeof o->tex[0]);
     }
@@ -2186,12 +2239,12 @@ static bool whole(struct walk *w, GLenum mode, size_t first, size_t count, bool 
     if (!*done || w->mark)
         return true;
     bool centre[CLIP_MAX_UNITS];
-    uint32_t zero = tie_zero(b, d, NULL, first, count);    /* (set_tie_ok's) */
+    uint32_t zero;
+    set_tie_ok_zero(b, d, NULL, first, count, &zero);
     for (unsigned k = 0; k < b->nunits; k++) {
         if (face[k] < 0)
             face[k] = (signed char)cs_cube_select_f(vdir(b, d, first) + 3 * k, NULL, NULL);
         centre[k] = zero >> (4 * k + 3) & 1u;
-        b->tie_ok[k] = (unsigned char)(zero >> (4 * k) & 7u);
     }
     b->facing = count >= 3 ? facing(d, first, first + 1, first + 2) : 1;
     struct clip_run *r = get_run(b, CLIP_HOST, mode, face);

@@ -291,6 +291,43 @@ static void test_tiny_ties(struct clip_build *b)
     b->tie_bias[0] = 0;
 }
 
+/* The NEAREST bias towards sc's side where sc is small beside a large |ma| at every vertex
+ * (clip_build.c, CLIP_TIE_NEAR): seed 79132's reflection x of up to 1e7 beside T and R of 0.47
+ * and 0.83 on a 2x2 face.  Every vertex of the -X face: s and t a quarter texel up (sc = z,
+ * tc = -y); with z and y of the other sign, down; with z of both signs over the triangle, s
+ * unbiased (its exact value, within float of 1/2) and t still up. */
+static void test_near_ties(struct clip_build *b)
+{
+    double bias = clip_tie_bias(GL_NEAREST, GL_NEAREST, 2);
+    b->tie_bias[0] = bias;
+    const float mx[3] = { -9.5e6f, -2842.0f, -5.0e5f };
+    for (int c = 0; c < 3; c++) {
+        float sy = c == 1 ? 0.47f : -0.47f;             /* tc = -y */
+        for (int i = 0; i < 3; i++) {
+            float sz = c == 0 ? 0.83f : c == 1 ? -0.83f : (i == 1 ? -0.83f : 0.83f);
+            vertex(i, i == 1 ? 4 : i == 2 ? -4 : 0, i ? 3 : 0, mx[i], sy, sz);
+        }
+        struct clip_draw d = draw_of(GL_TRIANGLES, 3);
+        CHECK(clip_build_run(b, &d), "out of memory");
+        size_t seen = 0;
+        for (size_t k = 0; k < b->nrun; k++) {
+            const struct clip_run *run = &b->run[k];
+            CHECK(run->face[0] == CS_FACE_NEG_X, "case %d: face %d, not -X", c, run->face[0]);
+            for (size_t i = 0; i < run->n; i++, seen++) {
+                const GLfloat *t = run->v[i].tex[0];
+                double s_ = t[0] / t[3], t_ = t[1] / t[3];
+                double want_s = c == 0 ? 0.5 + bias : c == 1 ? 0.5 - bias : 0.5;
+                double want_t = c == 1 ? 0.5 - bias : 0.5 + bias;
+                CHECK(fabs(s_ - want_s) < 0.01 * bias && fabs(t_ - want_t) < 0.01 * bias,
+                      "case %d vertex %zu: (s, t) = (%.9g, %.9g), want (%.9g, %.9g)", c, i, s_,
+                      t_, want_s, want_t);
+            }
+        }
+        CHECK(seen == 3, "case %d: 3 vertices drawn, got %zu", c, seen);
+    }
+    b->tie_bias[0] = 0;
+}
+
 int main(void)
 {
     struct clip_build b = { .nunits = 1, .unit = { 0 } };
@@ -301,6 +338,7 @@ int main(void)
     test_flat_colour(&b);
     test_points(&b);
     test_tiny_ties(&b);
+    test_near_ties(&b);
     clip_build_free(&b);
     return check_done("test_clip_build");
 }
