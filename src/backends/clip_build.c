@@ -1794,7 +1794,12 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
  *    of a nearly diagonal segment may have the other major axis (regress/clip-line-split-row,
  *    seed 5769).
  * So the point moves, a grid step at a time, to the nearest place inside that interval where
- * neither holds.  A segment the host clips is cut at its clip points and placed between
+ * neither holds.  Segments shorter than a pixel too: the host interpolates a line's attributes
+ * along its major axis only (lp_setup_line.c's wide-line formula, dady = 0 for x-major), so an
+ * end pixel samples the direction at its column centre, which may lie past the segment's end,
+ * beyond the end piece's face boundary: the end piece must be the one that leaves its diamond
+ * (seeds 55900, 96881: a 0.9 px segment split inside the diamond it starts in, left unplaced,
+ * gave the pixel to the other piece and face; regress/clip-line-short-split-*).  A segment the host clips is cut at its clip points and placed between
  * them (visible_part, regress/clip-line-clipped-ends).  The lines compared are those the
  * host's line setup draws between its moved and rounded ends (line_ends), the host's whole
  * segment's and each piece's (seed 6177, a row boundary 0.0009 px from a 45.01-degree line,
@@ -1959,7 +1964,7 @@ static void place_on_segment(const struct clip_window *w, const float *pa, const
     to_clip(w, pb, cb);
     int major = line_major(A, B);
     double len = B[major] - A[major], dir = len > 0 ? 1 : -1, g = 1 / w->snap;
-    if (fabs(len) < 1)
+    if (len == 0)
         return;
     double Af[2], Bf[2], HA[2], HB[2];           /* the host's ends, not rounded; its line */
     if (!edge_grid(w, pa, pb, vis_lo, Af) || !edge_grid(w, pa, pb, vis_hi, Bf))
