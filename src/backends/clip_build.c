@@ -1799,11 +1799,14 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
  * end pixel samples the direction at its column centre, which may lie past the segment's end,
  * beyond the end piece's face boundary: the end piece must be the one that leaves its diamond
  * (seeds 55900, 96881: a 0.9 px segment split inside the diamond it starts in, left unplaced,
- * gave the pixel to the other piece and face; regress/clip-line-short-split-*).  A segment the host clips is cut at its clip points and placed between
- * them (visible_part, regress/clip-line-clipped-ends).  The lines compared are those the
- * host's line setup draws between its moved and rounded ends (line_ends), the host's whole
- * segment's and each piece's (seed 6177, a row boundary 0.0009 px from a 45.01-degree line,
- * open while the pieces were judged between their rounded ends, agrees with it). */
+ * gave the pixel to the other piece and face; regress/clip-line-short-split-*).  A segment
+ * the host clips is cut at its clip points and placed between them (visible_part,
+ * regress/clip-line-clipped-ends).  The lines compared are those the host's line setup draws
+ * between its moved and rounded ends (line_ends, host_snap), the host's whole segment's and
+ * each piece's (seed 6177, a row boundary 0.0009 px from a 45.01-degree line, open while the
+ * pieces were judged between their rounded ends, agrees with it); the whole segment's ends
+ * as the host's draw module computes them in float (host_line_end; seed 29240, a cut end on
+ * a rounding tie, regress/clip-line-clipped-end-tie). */
 
 /* u of the point of the segment (clip coordinates ca -> cb) whose window coordinate `major`
  * is `value` (the projective map inverted), or -1. */
@@ -1883,6 +1886,67 @@ static bool edge_grid(const struct clip_window *w, const float *pa, const float 
     return true;
 }
 
+/* The host's window position of the end of segment pa-pb at pa (the whole segment's, cut
+ * where the host clips it), as Mesa's draw module computes it in float: both vertices' clip
+ * coordinates in float (the vertex program's m[r] o0 + m[4 + r] o1 + m[8 + r] o2 + m[12 + r] o3,
+ * in that order, as device_xy), the cut of each plane the end is outside of at
+ * t = d0 / (d0 - d1) and pa + t (pb - pa) (draw_pipe_clip.c, do_clip_line and interp), then
+ * the viewport in float.  A cut end computed in double lands up to a float ulp from the host's,
+ * which matters only when it is at a rounding tie of the 1/256 grid (seed 29240: the host's
+ * cut end is y = 3678.5 / 256 exactly, double gave 5.4e-7 px more).  False behind the eye or
+ * nothing visible. */
+static bool host_line_end(const struct clip_window *w, const float *pa, const float *pb,
+                          double out[2])
+{
+    float c[2][4];
+    const float *o[2] = { pa, pb };
+    for (int k = 0; k < 2; k++)
+        for (int r = 0; r < 4; r++) {
+            float x = (float)w->mvp[r] * o[k][0];
+            x = x + (float)w->mvp[4 + r] * o[k][1];
+            x = x + (float)w->mvp[8 + r] * o[k][2];
+            c[k][r] = x + (float)w->mvp[12 + r] * o[k][3];
+        }
+    float t = 0;
+    for (int plane = 0; plane < 6; plane++) {
+        int axis = plane / 2;
+        float sign = plane & 1 ? -1.0f : 1.0f;
+        float d0 = c[0][3] + sign * c[0][axis], d1 = c[1][3] + sign * c[1][axis];
+        if (d0 < 0 && d1 < 0)
+            return false;
+        if (d0 < 0)
+            t = fmaxf(t, d0 / (d0 - d1));
+    }
+    float p[4];
+    for (int r = 0; r < 4; r++)
+        p[r] = t > 0 ? c[0][r] + t * (c[1][r] - c[0][r]) : c[0][r];
+    if (!(p[3] > 0))
+        return false;
+    float oow = 1.0f / p[3];
+    for (int i = 0; i < 2; i++) {
+        float scale = (float)(0.5 * w->viewport[2 + i]);
+        float x = p[i] * oow;
+        x = x * scale;
+        out[i] = (double)(x + (float)(w->viewport[i] + 0.5 * w->viewport[2 + i]));
+    }
+    return true;
+}
+
+/* A line end's coordinate (axis 0 x, 1 y) rounded to the grid as llvmpipe's line setup
+ * rounds it: subpixel_snap(v - 0.5), (int)(f + 0.5f) for f >= 0 and (int)(f - 0.5f) below, so
+ * a tie goes up (away from zero); in y in Gallium's coordinates, which run down from the
+ * framebuffer's top (the viewport's y scale negative), so a tie in GL's y goes down (below
+ * the framebuffer's top half pixel it would go up; not modelled).  Measured on the raw host
+ * (a line from window (0, y0) to (21.888, 11.84), column 20 rows 11/12; and transposed): at
+ * y0 = 3678.5 / 256 exactly the host takes 3678, at x0 = 3678.5 / 256 it takes 3679;
+ * nearbyint would take 3678 for both. */
+static double host_snap(double v, int axis, double snap)
+{
+    double a = v * snap - 0.5 * snap;
+    double r = axis == 1 ? ceil(a - 0.5) : a >= 0 ? floor(a + 0.5) : ceil(a - 0.5);
+    return (r + 0.5 * snap) / snap;
+}
+
 static float line_sign(float x)
 {
     return x > 0 ? 1.0f : x < 0 ? -1.0f : 0.0f;
@@ -1948,8 +2012,8 @@ static void line_ends(const double p1[2], const double p2[2], double snap, doubl
     off1[m] = off1[M] * slope;
     off2[m] = off2[M] * slope;
     for (int i = 0; i < 2; i++) {
-        c1[i] = nearbyint((double)(v1[i] + off1[i]) * snap) / snap;
-        c2[i] = nearbyint((double)(v2[i] + off2[i]) * snap) / snap;
+        c1[i] = host_snap((double)(v1[i] + off1[i]), i, snap);
+        c2[i] = host_snap((double)(v2[i] + off2[i]), i, snap);
     }
 }
 
@@ -1969,7 +2033,10 @@ static void place_on_segment(const struct clip_window *w, const float *pa, const
     double Af[2], Bf[2], HA[2], HB[2];           /* the host's ends, not rounded; its line */
     if (!edge_grid(w, pa, pb, vis_lo, Af) || !edge_grid(w, pa, pb, vis_hi, Bf))
         return;
-    line_ends(Af, Bf, w->snap, HA, HB);
+    double hA[2], hB[2];
+    if (!host_line_end(w, pa, pb, hA) || !host_line_end(w, pb, pa, hB))
+        return;
+    line_ends(hA, hB, w->snap, HA, HB);
     double prev[2] = { A[0], A[1] }, prevf[2] = { Af[0], Af[1] }, prev_u = vis_lo;
     for (size_t k = 0; k < m; k++) {
         double P[2], N[2], next_u = k + 1 < m ? fmin(u[k + 1], vis_hi) : vis_hi;
