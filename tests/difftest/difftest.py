@@ -1107,6 +1107,61 @@ def classify(where, raw, other, native, masks=None, b_is_native=False, flat=None
 # judging one sequence end to end (re-running with masks and native when needed)
 
 
+def convex_hull(pts):
+    """The convex hull of window points, counter-clockwise (monotone chain); collinear points
+    left out."""
+    pts = sorted(set(pts))
+    if len(pts) < 3:
+        return pts
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
+def in_hull(hull, x, y):
+    """Whether (x, y) lies in the counter-clockwise convex polygon `hull` or on its edge."""
+    if len(hull) < 3:
+        return False
+    for k in range(len(hull)):
+        (ax, ay), (bx, by) = hull[k], hull[(k + 1) % len(hull)]
+        if (bx - ax) * (y - ay) - (by - ay) * (x - ax) < -1e-9:
+            return False
+    return True
+
+
+def hull_polygons(seq):
+    """The convex hulls of the quads and polygons a run with --hulls drew non-convex in the
+    window (its `N k HULL x0 y0 ...` notes)."""
+    out = []
+    for _, text in seq.notes:
+        w = text.split()
+        if len(w) >= 9 and w[0] == 'HULL':
+            v = [float(t) for t in w[1:]]
+            out.append(convex_hull(list(zip(v[0::2], v[1::2]))))
+    return out
+
+
+def without_hulls(raw, other, hulls):
+    """`other` (an RGBA image, rows bottom first) with each pixel whose centre lies in one of
+    the hulls taken from `raw`."""
+    o = bytearray(other)
+    for y in range(32):
+        for x in range(32):
+            if any(in_hull(h, x + 0.5, y + 0.5) for h in hulls):
+                o[4 * (32 * y + x):4 * (32 * y + x) + 4] = raw[4 * (32 * y + x):4 * (32 * y + x) + 4]
+    return bytes(o)
+
+
 class Judge:
     """Judges pairs of runs, re-running what the rules need (seam masks, the native backend)
     once per batch: sources are all seeds (re-run with --seeds) or all op texts (--replay)."""
@@ -1183,6 +1238,7 @@ class Judge:
         self.d22(out, raws, others, masks)
         self.d24(out, raws, others, masks)
         self.d25(out, raws, others, masks)
+        self.d26(out, raws, others, masks)
         self.d12(out, raws)
         self.copied(out, raws)
         return out
@@ -1384,6 +1440,29 @@ class Judge:
         mode from the host."""
         self.respecified(out, raws, others, masks, without_unused_cube_texgen_modes, 'D25',
                          ('backend', 'layer', 'three-way'))
+
+    def d26(self, out, raws, others, masks):
+        """D26 (README): GL 1.3 2.6.1, "If a specified polygon is nonconvex when projected onto
+        the window, then the rendered polygon need only lie within the convex hull of the
+        projected vertices defining its boundary" (quads and a quad strip's quads alike).  An
+        image divergence that the image rule excuses once every pixel whose centre lies in the
+        hull of such a quad or polygon (the raw host run again with --hulls, which notes them)
+        is taken as drawn, is a picture GL does not define: there, and through depth and
+        blending wherever the polygon is drawn under other primitives."""
+        cand = [i for i in range(len(out)) if out[i][0] in ('backend', 'layer', 'three-way')
+                and out[i][1] == 'image' and i in masks and raws[i].image and others[i].image]
+        if not cand:
+            return
+        src = [('text', '\n'.join(op for _, op, _ in raws[i].ops) + '\n') for i in cand]
+        runs = self.aux('raw', src, ['--hulls', '--no-image'])
+        for j, i in enumerate(cand):
+            hulls = hull_polygons(runs[j])
+            if not hulls:
+                continue
+            other = without_hulls(raws[i].image, others[i].image, hulls)
+            mask = without_hulls(masks[i][0], masks[i][1], hulls)
+            if image_verdict(raws[i].image, other, (masks[i][0], mask))[0] is True:
+                out[i] = ('host-deviation:D26',) + out[i][1:]
 
     def d14(self, out, raws, others, masks):
         """D14 (README): GL 1.3 2.5, a command that generates an error "is ignored, so it has no

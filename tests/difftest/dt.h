@@ -79,6 +79,8 @@ struct dt_exec_opts {
                                    axis, x+ x- y+ y- z+ z- (the D22 rule) */
     int whole_prims;            /* GL_LINES, GL_TRIANGLES, GL_QUADS draws without the vertices
                                    of an incomplete last primitive (the D25 rule) */
+    int hulls;                  /* `N k HULL x y ...` after a draw of a quad or polygon that is
+                                   not convex in the window (the D26 rule) */
 };
 /* Runs one op, appends its results (queries) to res; errors are collected by the caller. */
 int dt_exec(const struct dt_op *op, const struct dt_exec_opts *o, struct dt_buf *res);
@@ -91,6 +93,8 @@ void dt_note_before(const struct dt_exec_opts *o, const struct dt_op *op, int co
                     FILE *out);
 void dt_note_after(const struct dt_exec_opts *o, const struct dt_op *op, int compiling, int failed);
 int dt_cube_complete(void);
+void dt_note_hulls(const struct dt_op *op, const struct dt_exec_opts *o, int opno, FILE *out);
+                                         /* D26 notes (dt_draw.c) */
 void dt_note_incomplete(int opno, FILE *out);   /* D21 notes (dt_judge.c) */             /* the active unit's bound cube map, per the spec */
 
 /* ---- --check-profile: where a sequence samples a cube outside the exact-filtering profile ---- */

@@ -400,3 +400,111 @@ void dt_x_bad_in_begin(const struct dt_op *op, struct xstate *x)
     end_block(x);
     res_ints(x->res, "v", v, 4);
 }
+
+/* ---- --hulls (the D26 rule, README): quads and polygons not convex in the window ---- */
+
+/* The positions a Prim or Arrays op draws, in the order the GL takes them (up to max); 0 for
+ * other ops and for MultiDrawArrays (two draws). */
+static int op_positions(const struct dt_op *op, double (*pos)[4], int max, GLenum *mode)
+{
+    int n = 0;
+    if (!strcmp(op->name, "Prim")) {
+        struct word w[8];
+        int nw = parse_form(op->s[1], w, 8), nv = I(op, 2), k = 3;
+        *mode = E(op, 0);
+        for (int v = 0; v < nv; v++)
+            for (int j = 0; j < nw; j++) {
+                double vals[4] = { 0, 0, 0, 1 };
+                for (int c = 0; c < w[j].count && k < op->n; c++)
+                    vals[c] = op->f[k++];
+                if (w[j].letter == 'V' && n < max)
+                    memcpy(pos[n++], vals, sizeof vals);
+            }
+        return n;
+    }
+    if (strcmp(op->name, "Arrays") != 0 || !strcmp(op->s[0], "MultiDrawArrays"))
+        return 0;
+    static struct arrays a;
+    const char *kind = op->s[0];
+    *mode = E(op, 1);
+    GLsizei count = I(op, 2) < 1 ? 1 : I(op, 2) > NV - 4 ? NV - 4 : I(op, 2);
+    fill_arrays(&a, U(op, 4), 0, op->n > 5 && !strcmp(op->s[5], "convex"), *mode);
+    int sequential = !strcmp(kind, "DrawArrays") || !strcmp(kind, "Interleaved");
+    for (GLsizei k = 0; k < count && n < max; k++, n++) {
+        const GLfloat *p = a.pos[sequential ? k : a.idx[k]];
+        pos[n][0] = p[0], pos[n][1] = p[1], pos[n][2] = p[2], pos[n][3] = 1;
+    }
+    return n;
+}
+
+void dt_note_hulls(const struct dt_op *op, const struct dt_exec_opts *o, int opno, FILE *out)
+{
+    double pos[64][4], mv[16], pr[16], win[64][2];
+    GLint vp[4];
+    GLenum mode = 0;
+    int n = op_positions(op, pos, 64, &mode);
+    if (o->whole_prims)
+        n = whole_prims(&(struct xstate){ .o = o }, mode, n);
+    if (mode != GL_QUADS && mode != GL_QUAD_STRIP && mode != GL_POLYGON)
+        return;
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    glGetDoublev(GL_MODELVIEW_MATRIX, mv);
+    glGetDoublev(GL_PROJECTION_MATRIX, pr);
+    glGetIntegerv(GL_VIEWPORT, vp);
+    if (glGetError() != GL_NO_ERROR) {      /* (a Begin left open: no matrices to read) */
+        while (glGetError() != GL_NO_ERROR) {
+        }
+        return;
+    }
+    unsigned char inside[64];
+    for (int v = 0; v < n; v++) {
+        double e[4], c[4];
+        for (int r = 0; r < 4; r++)
+            e[r] = mv[r] * pos[v][0] + mv[4 + r] * pos[v][1] + mv[8 + r] * pos[v][2] +
+                   mv[12 + r] * pos[v][3];
+        for (int r = 0; r < 4; r++)
+            c[r] = pr[r] * e[0] + pr[4 + r] * e[1] + pr[8 + r] * e[2] + pr[12 + r] * e[3];
+        inside[v] = c[3] > 0;           /* projected: GL 1.3 2.6.1's "projected vertices" */
+        if (inside[v]) {
+            win[v][0] = vp[0] + (c[0] / c[3] + 1) * 0.5 * vp[2];
+            win[v][1] = vp[1] + (c[1] / c[3] + 1) * 0.5 * vp[3];
+        }
+    }
+    /* Each polygon the draw makes (GL 1.3 2.6.1): a quad of every four vertices, a strip's
+     * quad 2i, 2i+1, 2i+3, 2i+2, or all the vertices.  "If a specified polygon is nonconvex
+     * when projected onto the window, then the rendered polygon need only lie within the
+     * convex hull of the projected vertices": one with a vertex at or behind the eye (w <= 0:
+     * no projection) is left out. */
+    int nq = mode == GL_QUADS ? n / 4 : mode == GL_QUAD_STRIP ? (n >= 4 ? n / 2 - 1 : 0)
+                                                             : (n >= 4);
+    for (int q = 0; q < nq; q++) {
+        int idx[64], m = 0;
+        if (mode == GL_QUADS)
+            for (int c = 0; c < 4; c++)
+                idx[m++] = 4 * q + c;
+        else if (mode == GL_QUAD_STRIP) {
+            idx[0] = 2 * q, idx[1] = 2 * q + 1, idx[2] = 2 * q + 3, idx[3] = 2 * q + 2;
+            m = 4;
+        } else
+            for (int v = 0; v < n; v++)
+                idx[m++] = v;
+        int pos_turn = 0, neg_turn = 0, all_in = 1;
+        for (int c = 0; c < m; c++)
+            all_in &= inside[idx[c]];
+        if (!all_in)
+            continue;
+        for (int c = 0; c < m; c++) {
+            const double *a = win[idx[c]], *b = win[idx[(c + 1) % m]], *d = win[idx[(c + 2) % m]];
+            double t = (b[0] - a[0]) * (d[1] - b[1]) - (b[1] - a[1]) * (d[0] - b[0]);
+            pos_turn |= t > 1e-9;
+            neg_turn |= t < -1e-9;
+        }
+        if (!(pos_turn && neg_turn))
+            continue;
+        fprintf(out, "N %d HULL", opno);
+        for (int c = 0; c < m; c++)
+            fprintf(out, " %.6f %.6f", win[idx[c]][0], win[idx[c]][1]);
+        fprintf(out, "\n");
+    }
+}

@@ -21,6 +21,9 @@
  *                                                  radian about AXIS for each draw (D22)
  *   cubeshim-difftest --whole-prims ...            GL_LINES, GL_TRIANGLES and GL_QUADS draws
  *                                                  without an incomplete last primitive (D25)
+ *   cubeshim-difftest --hulls ...                  `N <k> HULL x0 y0 x1 y1 ...` after a draw of a
+ *                                                  quad or polygon not convex in the window: its
+ *                                                  window vertices (D26)
  *   cubeshim-difftest --check-profile ...          no transcript: where the sequences sample a
  *                                                  cube outside --exact-filtering's profile
  *                                                  (dt_profile.c; `N <k> P ...` lines)
@@ -233,12 +236,14 @@ static void run_line(const struct options *o, int k, const char *line, int *comp
     printf("%s\n", res.p);
     dt_buf_free(&res);
     dt_note_after(&o->x, &op, *compiling, failed);
+    if (o->x.hulls && (!*compiling || *compiling == GL_COMPILE_AND_EXECUTE))
+        dt_note_hulls(&op, &o->x, k, stdout);
     /* whether a list is being compiled, as the GL itself says (a query executes at once) */
     glGetIntegerv(GL_LIST_INDEX, &mode);
     while (glGetError() != GL_NO_ERROR) {
     }
     *compiling = mode != 0;
-    if (*compiling && (o->x.notes || o->x.incomplete_notes)) {      /* the notes tell GL_COMPILE from COMPILE_AND_EXECUTE */
+    if (*compiling && (o->x.notes || o->x.incomplete_notes || o->x.hulls)) {      /* the notes tell GL_COMPILE from COMPILE_AND_EXECUTE */
         glGetIntegerv(GL_LIST_MODE, &mode);
         while (glGetError() != GL_NO_ERROR) {
         }
@@ -431,7 +436,7 @@ static int usage(void)
                     "                         [--no-warm] [--seq-timeout SECONDS] [--exact-filtering]\n"
                     "                         [--check-profile] [--bgra-as-rgba] [--no-seamless]\n"
                     "                         [--flush-ends] [--reselect-unit] [--incomplete-notes]\n"
-                    "                         [--tex-jitter [m]x+|x-|y+|y-|z+|z-|0] [--whole-prims]\n");
+                    "                         [--tex-jitter [m]x+|x-|y+|y-|z+|z-|0] [--whole-prims] [--hulls]\n");
     return 2;
 }
 
@@ -473,6 +478,7 @@ static int parse_args(int argc, char **argv, struct options *o)
         else if (!strcmp(a, "--incomplete-notes")) o->x.incomplete_notes = 1;
         else if (!strcmp(a, "--tex-jitter") && v) o->x.tex_jitter = v, k++;
         else if (!strcmp(a, "--whole-prims")) o->x.whole_prims = 1;
+        else if (!strcmp(a, "--hulls")) o->x.hulls = 1;
         else if (!strcmp(a, "--no-image")) o->image = 0;
         else if (!strcmp(a, "--no-fork")) o->fork = 0;
         else if (!strcmp(a, "--no-warm")) o->warm = 0;

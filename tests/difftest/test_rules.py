@@ -1374,6 +1374,53 @@ def test_generators(exe):
           (2, "cubeshim: error: cubeshim-difftest: --generator takes 1 or 2, not '3'"))
 
 
+def test_d26_hull():
+    """D26's geometry: the convex hull of a bow-tie quad's window vertices, which pixel centres
+    lie in it, and the image with those pixels taken from the raw one."""
+    h = dt.convex_hull([(8, 8), (24, 24), (24, 8), (8, 24)])
+    check('D26: the bow-tie\'s hull is its four corners, counter-clockwise', h,
+          [(8, 8), (24, 8), (24, 24), (8, 24)])
+    check('D26: a centre inside the hull', dt.in_hull(h, 16.5, 20.5), True)
+    check('D26: a centre on its edge counts', dt.in_hull(h, 8, 12.5), True)
+    check('D26: a centre outside', dt.in_hull(h, 25.5, 16.5), False)
+    raw, other = bytes(4 * 1024), bytes([255]) * 4096
+    got = dt.without_hulls(raw, other, [h])
+    check('D26: pixels in the hull taken from raw (16 x 16 centres)',
+          sum(1 for i in range(1024) if got[4 * i:4 * i + 4] == raw[4 * i:4 * i + 4]), 256)
+
+
+D26_SEQ = ['Prim GL_QUADS V2f 4 -0.5 -0.5 0.5 0.5 0.5 -0.5 -0.5 0.5',
+           'Prim GL_QUADS V2f 4 0.6 -0.9 0.9 -0.9 0.9 -0.6 0.6 -0.6',
+           'Rect 0.6 0.6 0.9 0.9']
+
+
+def test_d26(runner):
+    """D26: a picture that differs only within the hull of a quad that is not convex in the
+    window is GL's undefined one; a difference elsewhere is not excused."""
+    text = '\n'.join(D26_SEQ)
+    judge = dt.Judge(runner, 'clip')
+    raw = runner.replay('raw', [text])[0].get(0)
+    hulls = dt.hull_polygons(judge.aux('raw', [('text', text)], ['--hulls', '--no-image'])[0])
+    check('D26: --hulls notes the bow-tie quad only (not the convex quad, not the Rect)',
+          hulls, [[(8.0, 8.0), (24.0, 8.0), (24.0, 24.0), (8.0, 24.0)]])
+    mask = judge.aux('raw', [('text', text)], ['--mask'])[0].image
+
+    def altered(x, y):
+        b = bytearray(raw.image)
+        b[4 * (32 * y + x):4 * (32 * y + x) + 4] = bytes([255, 0, 0, 255])
+        return bytes(b)
+
+    def cls(image):
+        other = dt.Seq(0)
+        other.image = image
+        out = [('backend', 'image', '')]
+        judge.d26(out, [raw], [other], {0: (mask, mask)})
+        return out[0][0]
+    check('D26: a pixel differing in the bow-tie\'s hull', cls(altered(16, 20)), 'host-deviation:D26')
+    check('D26: a pixel differing in the convex quad', cls(altered(27, 3)), 'backend')
+    check('D26: a pixel differing in the Rect', cls(altered(27, 27)), 'backend')
+
+
 def main():
     test_d6()
     test_results_merge()
@@ -1399,6 +1446,7 @@ def main():
     test_d24_wrapped()
     test_d25_unused_cube_modes()
     test_d24_pinned()
+    test_d26_hull()
     if len(sys.argv) > 2 and sys.argv[1] == '--exe':
         runner = runner_for(sys.argv[2])
         test_generators(sys.argv[2])
@@ -1421,6 +1469,7 @@ def main():
         test_d23(runner)
         test_d24(runner)
         test_whole_prims(runner)
+        test_d26(runner)
         test_profile_check(runner)
         test_profile_shrink(runner)
     print('%d checks failed' % len(failures) if failures else 'PASS')
