@@ -1447,14 +1447,15 @@ class Judge:
         projected vertices defining its boundary" (quads and a quad strip's quads alike).  An
         image divergence that the image rule excuses once every pixel whose centre lies in the
         hull of such a quad or polygon (the raw host run again with --hulls, which notes them)
-        is taken as drawn, is a picture GL does not define: there, and through depth and
-        blending wherever the polygon is drawn under other primitives."""
+        is taken as drawn, and where the sequence without the ops that draw them agrees (judged
+        as a whole), is a picture GL does not define."""
         cand = [i for i in range(len(out)) if out[i][0] in ('backend', 'layer', 'three-way')
                 and out[i][1] == 'image' and i in masks and raws[i].image and others[i].image]
         if not cand:
             return
         src = [('text', '\n'.join(op for _, op, _ in raws[i].ops) + '\n') for i in cand]
         runs = self.aux('raw', src, ['--hulls', '--no-image'])
+        inside = []
         for j, i in enumerate(cand):
             hulls = hull_polygons(runs[j])
             if not hulls:
@@ -1462,6 +1463,18 @@ class Judge:
             other = without_hulls(raws[i].image, others[i].image, hulls)
             mask = without_hulls(masks[i][0], masks[i][1], hulls)
             if image_verdict(raws[i].image, other, (masks[i][0], mask))[0] is True:
+                drawn = {k for k, text in runs[j].notes if text.startswith('HULL ')}
+                inside.append((i, '\n'.join(op for k, op, _ in raws[i].ops if k not in drawn) + '\n'))
+        if not inside:
+            return
+        # ... and the rest of the program agrees: without the draws of those polygons, the
+        # backend draws what the host draws (a difference of another primitive over the hull,
+        # a line's, is no polygon's)
+        rest = [('text', t) for _, t in inside]
+        r, o = self.both(('raw', rest, []), (self.backend, rest, []))
+        verdicts = self.judge_many(r, o, rest)
+        for (i, _), (cls, _, _) in zip(inside, verdicts):
+            if cls == 'ok' or cls.startswith('host-deviation'):
                 out[i] = ('host-deviation:D26',) + out[i][1:]
 
     def d14(self, out, raws, others, masks):
