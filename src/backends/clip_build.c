@@ -1926,9 +1926,28 @@ static double u_at(const struct clip_window *w, const double ca[4], const double
     return den != 0 ? (ndc * ca[3] - ca[major]) / den : -1;
 }
 
+/* The side of decision point (cx, cy) of the line a-b (major axis `major`) as the host
+ * resolves a point exactly on it: its parallelogram's edges half a pixel either side follow
+ * the top-left rule in Gallium's coordinates (y down), so a column centre exactly at row
+ * boundary k of an x-major line draws row k (k <= y < k + 1, the point counts as below the
+ * line), and a row centre exactly at column boundary k of a y-major line draws column k - 1
+ * (k - 1 < x <= k, the point counts as right of it).  Measured on the raw host: the line from
+ * window (2.5, 9.75) to (26.5, 12.75) is at y = 10 exactly at column 4's centre and draws
+ * row 10; its transpose draws column 9 in row 4 (seed 59755: a column centre on a row
+ * boundary of the whole line, which every placement's piece missed by a little). */
+static double line_side(const double a[2], const double b[2], double cx, double cy, int major,
+                        double snap)
+{
+    double d = side(a, b, cx, cy, snap);
+    if (d != 0)
+        return d;
+    return major == 0 ? -(b[0] - a[0]) : -(b[1] - a[1]);
+}
+
 /* Does the piece q1-q2 of the line a-b pick another row than a-b in some column over its
  * first `part` (0..1] from q1 (or column per row, y-major)?  The decision points are the
- * column centres at integer rows. */
+ * column centres at integer rows, a point on a line taking the side the host gives it
+ * (line_side). */
 static bool line_piece_flips(const double a[2], const double b[2], const double q1[2],
                              const double q2[2], int major, double part, double snap)
 {
@@ -1944,8 +1963,9 @@ static bool line_piece_flips(const double a[2], const double b[2], const double 
             double p[2];
             p[major] = m;
             p[minor] = k;
-            double d1 = side(a, b, p[0], p[1], snap), d2 = side(q1, q2, p[0], p[1], snap);
-            if ((d1 > 0) != (d2 > 0) || (d1 < 0) != (d2 < 0))
+            double d1 = line_side(a, b, p[0], p[1], major, snap);
+            double d2 = line_side(q1, q2, p[0], p[1], major, snap);
+            if ((d1 > 0) != (d2 > 0))
                 return true;
         }
     }
@@ -2160,24 +2180,39 @@ static void place_on_segment(const struct clip_window *w, const float *pa, const
         double hi = diamond_exit(A, B, major, dir, c1 + dir) - 2 * g * dir;
         double t0 = (P[major] - lo) * dir < 0 ? lo : (P[major] - hi) * dir > 0 ? hi : P[major];
         t0 = nearbyint(t0 * w->snap) / w->snap;
-        for (int j = 0; j <= 512; j++) {
-            double t = t0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * g * dir;
-            if ((t - lo) * dir < 0 || (t - hi) * dir > 0)
-                continue;
-            double v = u_at(w, ca, cb, major, t), Pf[2], Nf[2], q[4][2];
-            if (!(v > prev_u && v < next_u) || !edge_window(w, pa, pb, v, P) ||
-                !edge_grid(w, pa, pb, v, Pf) || !edge_grid(w, pa, pb, next_u, Nf))
-                continue;
-            /* The piece to the next point only on its half near this one: the next point
-             * is placed after, as this one with the piece behind it checked whole.  Each
-             * line as the host's line setup draws it (line_ends). */
-            line_ends(prevf, Pf, w->snap, q[0], q[1]);
-            line_ends(Pf, Nf, w->snap, q[2], q[3]);
-            if (line_major(prev, P) == major && line_major(P, N) == major &&
-                !line_piece_flips(HA, HB, q[0], q[1], major, 1, w->snap) &&
-                !line_piece_flips(HA, HB, q[2], q[3], major, k + 1 < m ? 0.5 : 1, w->snap)) {
-                u[k] = v;
-                break;
+        /* Pass 1, only when pass 0 finds nothing and a next point follows: its piece to
+         * the next point judged as if that point lay on the host's line (not rounded), since
+         * the next point, placed after, may move to where the piece agrees; it is checked
+         * whole then (seed 42572: a column centre 0.0002 px above a row boundary of the host's
+         * line, 0.36 of the way along a piece both of whose unplaced ends round below it, so
+         * neither point found a place while the other stayed put). */
+        bool found = false;
+        for (int pass = 0; pass < (k + 1 < m ? 2 : 1) && !found; pass++) {
+            for (int j = 0; j <= 512; j++) {
+                double t = t0 + (j & 1 ? 1 : -1) * ((j + 1) / 2) * g * dir;
+                if ((t - lo) * dir < 0 || (t - hi) * dir > 0)
+                    continue;
+                double v = u_at(w, ca, cb, major, t), Pf[2], Nf[2], q[4][2];
+                if (!(v > prev_u && v < next_u) || !edge_window(w, pa, pb, v, P) ||
+                    !edge_grid(w, pa, pb, v, Pf) || !edge_grid(w, pa, pb, next_u, Nf))
+                    continue;
+                /* The piece to the next point only on its half near this one: the next point
+                 * is placed after, as this one with the piece behind it checked whole.  Each
+                 * line as the host's line setup draws it (line_ends). */
+                line_ends(prevf, Pf, w->snap, q[0], q[1]);
+                line_ends(Pf, Nf, w->snap, q[2], q[3]);
+                if (pass == 1) {
+                    double f = (Nf[major] - HA[major]) / (HB[major] - HA[major]);
+                    q[3][major] = Nf[major];
+                    q[3][1 - major] = HA[1 - major] + f * (HB[1 - major] - HA[1 - major]);
+                }
+                if (line_major(prev, P) == major && line_major(P, N) == major &&
+                    !line_piece_flips(HA, HB, q[0], q[1], major, 1, w->snap) &&
+                    !line_piece_flips(HA, HB, q[2], q[3], major, k + 1 < m ? 0.5 : 1, w->snap)) {
+                    u[k] = v;
+                    found = true;
+                    break;
+                }
             }
         }
         prev_u = u[k];
