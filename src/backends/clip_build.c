@@ -109,8 +109,20 @@ static void tie_axes(const double m[16], unsigned char tie[2])
     }
 }
 
-static inline void face_coords(const double m[16], const unsigned char axes[2], unsigned ok,
-                               double bias, const double d[3], bool centre, GLfloat out[4])
+/* CLIP_TIE_NEAR's bias of row value v (s' or t') of direction component dj, for face q:
+ * towards sc's side, or up where the host's s = sc (0.5/|ma|) + 0.5 is 1/2 exactly.  (Out of
+ * line: face_coords stays small enough to inline where the common primitives are put.) */
+static __attribute__((noinline)) double near_bias(double v, double q, double dj, double bias)
+{
+    if (!(fabs(dj) <= 2 * bias * fabs(q)))
+        return v;
+    double sc = 2 * v - q;
+    return v + (sc < 0 && -sc > CLIP_TIE_HOST_HALF * fabs(q) ? -bias : bias) * q;
+}
+
+static inline __attribute__((always_inline)) void
+face_coords(const double m[16], const unsigned char axes[2], unsigned ok, double bias,
+            const double d[3], bool centre, GLfloat out[4])
 {
     if (centre) {
         out[0] = out[1] = 0.5f;
@@ -122,14 +134,9 @@ static inline void face_coords(const double m[16], const unsigned char axes[2], 
     for (int row = 0; row < 2; row++) {
         double v = m[row] * d[0] + m[4 + row] * d[1] + m[8 + row] * d[2];
         unsigned t = axes[row] & ok & 7u, near = axes[row] & ok >> 4;
-        if (near == 1u || near == 2u || near == 4u) {
-            /* Small beside |ma| (CLIP_TIE_NEAR): towards sc's side, or up where the host's
-             * s = sc (0.5/|ma|) + 0.5 is 1/2 exactly. */
-            if (fabs(d[near == 1u ? 0 : near == 2u ? 1 : 2]) <= 2 * bias * fabs(q)) {
-                double sc = 2 * v - q;
-                v += (sc < 0 && -sc > CLIP_TIE_HOST_HALF * fabs(q) ? -bias : bias) * q;
-            }
-        } else if (t == 1u || t == 2u || t == 4u) {     /* a face's matrix: one axis (j = 0, 1, 2) */
+        if (near == 1u || near == 2u || near == 4u)       /* small beside |ma| (CLIP_TIE_NEAR) */
+            v = near_bias(v, q, d[near == 1u ? 0 : near == 2u ? 1 : 2], bias);
+        else if (t == 1u || t == 2u || t == 4u) {     /* a face's matrix: one axis (j = 0, 1, 2) */
             if (fabs(d[t == 1u ? 0 : t == 2u ? 1 : 2]) <= CLIP_TIE_ZERO * fabs(q))
                 v += bias * q;
         } else {
@@ -368,11 +375,10 @@ static uint32_t tie_zero(const struct clip_build *b, const struct clip_draw *d, 
  * with NEAREST texels only (a quarter-texel bias), at every vertex within a quarter of
  * 2 bias of the vertex's largest component (its pieces' corners, interpolations of them, may
  * have a smaller one), and of one sign at all (so of one side of s = 1/2 on each face). */
-static unsigned near_axes(const struct clip_build *b, const struct clip_draw *d, const size_t *idx,
-                          size_t first, size_t n, unsigned k, unsigned zero)
+static __attribute__((noinline)) unsigned
+near_axes(const struct clip_build *b, const struct clip_draw *d, const size_t *idx, size_t first,
+          size_t n, unsigned k, unsigned zero)
 {
-    if (!(b->tie_bias[k] > CLIP_TIE_BIAS))
-        return 0;
     float lim = (float)(0.5 * b->tie_bias[k]);
     unsigned cand = 7u & ~zero, pos = 0, neg = 0;
     for (size_t i = 0; i < n && cand; i++) {
@@ -395,13 +401,15 @@ static unsigned near_axes(const struct clip_build *b, const struct clip_draw *d,
 /* clip_build::tie_ok for the primitive about to be put: of vertices idx[0..n-1], or
  * first..first+n-1 when idx is NULL, per unit the axes zero over it (tie_zero) and, in bits
  * 4-6, those small beside |ma| (near_axes); zero's all-zero bit into *zero when given. */
-static void set_tie_ok_zero(struct clip_build *b, const struct clip_draw *d, const size_t *idx,
+static inline __attribute__((always_inline)) void
+set_tie_ok_zero(struct clip_build *b, const struct clip_draw *d, const size_t *idx,
                             size_t first, size_t n, uint32_t *zero)
 {
     uint32_t ok = tie_zero(b, d, idx, first, n);
     for (unsigned k = 0; k < b->nunits; k++) {
         unsigned z = ok >> (4 * k) & 7u;
-        b->tie_ok[k] = (unsigned char)(z | near_axes(b, d, idx, first, n, k, z) << 4);
+        b->tie_ok[k] = (unsigned char)(b->tie_bias[k] > CLIP_TIE_BIAS
+                                           ? z | near_axes(b, d, idx, first, n, k, z) << 4 : z);
     }
     if (zero)
         *zero = ok;
