@@ -732,6 +732,17 @@ static void clip_to_grid(const struct clip_window *w, const double c[4], double 
     out[1] = ((c[1] / c[3] + 1) * 0.5 * w->viewport[3] + w->viewport[1]) * w->snap;
 }
 
+/* Window position of clip coordinates, unrounded; false behind the eye. */
+static bool clip_to_point(const struct clip_window *w, const double c[4], double out[2])
+{
+    if (!(c[3] > 0))
+        return false;
+    clip_to_grid(w, c, out);
+    out[0] /= w->snap;
+    out[1] /= w->snap;
+    return true;
+}
+
 /* Window position of clip coordinates, rounded to the host's grid. */
 static inline __attribute__((always_inline)) void
 clip_to_window(const struct clip_window *w, const double c[4], double out[2])
@@ -1006,30 +1017,49 @@ static bool place_on_line(const struct clip_window *w, const float *const pos[3]
     return false;
 }
 
-static bool place_off_edge(const struct clip_window *w, const float *const pos[3],
-                           const double A[2], const double B[2], double prev[2],
-                           const double P0[2], const double N[2], int reach,
-                           struct clip_recipe *r)
+#define CLIP_REACH_MAX 76                 /* place_on_edge's reach at most: 12 + 64 */
+
+/* Grid points next to the line A-B, row by row (its major axis) out from row `from` (a grid
+ * row), strictly between rows lo[major] and hi[major] (in A-B's direction), the one either
+ * side of the line nearer first (only one where the line runs through a grid point): up to
+ * 2 (2 reach + 1) of them into Q (reach at most CLIP_REACH_MAX).  Returns how many. */
+static int near_line_points(const struct clip_window *w, const double A[2], const double B[2],
+                            double from, const double lo[2], const double hi[2], int reach,
+                            double (*Q)[2])
 {
-    int major = fabs(B[0] - A[0]) >= fabs(B[1] - A[1]) ? 0 : 1, minor = 1 - major;
+    int major = fabs(B[0] - A[0]) >= fabs(B[1] - A[1]) ? 0 : 1, minor = 1 - major, n = 0;
+    if (B[major] == A[major])
+        return 0;
     double dir = B[major] > A[major] ? 1 : -1, g = 1 / w->snap;
     double slope = (B[minor] - A[minor]) / (B[major] - A[major]);
+    reach = reach < CLIP_REACH_MAX ? reach : CLIP_REACH_MAX;
     for (int j = 0; j <= 2 * reach; j++) {
-        double M = P0[major] + (j & 1 ? 1 : -1) * ((j + 1) / 2) * g;
-        if (!((M - prev[major]) * dir > 0 && (N[major] - M) * dir > 0))
+        double M = from + (j & 1 ? 1 : -1) * ((j + 1) / 2) * g;
+        if (!((M - lo[major]) * dir > 0 && (hi[major] - M) * dir > 0))
             continue;
         double line = (A[minor] + (M - A[major]) * slope) * w->snap, fl = floor(line);
         double cand[2] = { fl, fl + 1 };
         if (line - fl > 0.5)
             cand[0] = fl + 1, cand[1] = fl;
-        for (int c = 0; c < 2 - (line == fl); c++) {
-            double Q[2];
-            Q[major] = M;
-            Q[minor] = cand[c] * g;
-            if (try_grid_point(w, pos, A, B, prev, Q, r))
-                return true;
+        for (int c = 0; c < 2 - (line == fl); c++, n++) {
+            Q[n][major] = M;
+            Q[n][minor] = cand[c] * g;
         }
     }
+    return n;
+}
+
+static bool place_off_edge(const struct clip_window *w, const float *const pos[3],
+                           const double A[2], const double B[2], double prev[2],
+                           const double P0[2], const double N[2], int reach,
+                           struct clip_recipe *r)
+{
+    double Q[2 * (2 * CLIP_REACH_MAX + 1)][2];
+    int major = fabs(B[0] - A[0]) >= fabs(B[1] - A[1]) ? 0 : 1;
+    int n = near_line_points(w, A, B, P0[major], prev, N, reach, Q);
+    for (int k = 0; k < n; k++)
+        if (try_grid_point(w, pos, A, B, prev, Q[k], r))
+            return true;
     return place_on_line(w, pos, A, B, prev, P0, N, r);
 }
 
@@ -1466,12 +1496,7 @@ static bool exact_window(const struct clip_window *w, const float *const pos[3],
     for (int i = 0; i < 4; i++)
         c[i] = w->mvp[i] * p[0] + w->mvp[4 + i] * p[1] + w->mvp[8 + i] * p[2] +
                w->mvp[12 + i] * p[3];
-    if (!(c[3] > 0))
-        return false;
-    clip_to_grid(w, c, out);
-    out[0] /= w->snap;
-    out[1] /= w->snap;
-    return true;
+    return clip_to_point(w, c, out);
 }
 
 /* Do the fan triangles of polygon V[0..n-1] from corner `apex` all keep winding `sign` (or
@@ -1543,45 +1568,31 @@ static int bend_boundary(const struct clip_window *w, const float *const pos[3],
     if (!piece_window(w, pos, s, p, Vp, &sp) || !piece_window(w, pos, s, q, Vq, &sq))
         return 0;
     const double *Q0 = Vp[k], *Q1 = Vp[(k + 1) % np];
-    int major = fabs(T1[0] - T0[0]) >= fabs(T1[1] - T0[1]) ? 0 : 1, minor = 1 - major;
-    if (T1[major] == T0[major])
-        return 0;
-    double dir = Q1[major] > Q0[major] ? 1 : -1, g = 1 / w->snap;
-    double slope = (T1[minor] - T0[minor]) / (T1[major] - T0[major]);
     /* Candidates row by row (the major axis) out from the centre found, the grid points
      * either side of the line, nearer first; within 1/16 px of it (each costs two counts
      * along the edge; on the benchmark's turned sphere every corner taken was within two grid
      * steps, and an edge no corner helps tried them all). */
-    const int reach = 16;
-    for (int j = 0; j <= 2 * reach; j++) {
-        double m = C[major] + (j & 1 ? 1 : -1) * ((j + 1) / 2) * g;
-        if (!((m - Q0[major]) * dir > 0 && (Q1[major] - m) * dir > 0))
+    double cands[2 * (2 * 16 + 1)][2];
+    int major = fabs(T1[0] - T0[0]) >= fabs(T1[1] - T0[1]) ? 0 : 1;
+    int ncand = near_line_points(w, T0, T1, C[major], Q0, Q1, 16, cands);
+    for (int j = 0; j < ncand; j++) {
+        const double *M = cands[j];
+        int left = sliver_count(T0, T1, Q0, M, w->snap, vp, wrong, NULL);
+        if (left < wrong)
+            left += sliver_count(T0, T1, M, Q1, w->snap, vp, wrong - left, NULL);
+        struct clip_recipe r = { .kind = CLIP_V_INNER };
+        if (left >= wrong || !grid_recipe(w, pos, M, &r))
             continue;
-        double line = (T0[minor] + (m - T0[major]) * slope) * w->snap, fl = floor(line);
-        double cand[2] = { fl, fl + 1 };
-        if (line - fl > 0.5)
-            cand[0] = fl + 1, cand[1] = fl;
-        for (int c = 0; c < 2; c++) {
-            double M[2];
-            M[major] = m;
-            M[minor] = cand[c] * g;
-            int left = sliver_count(T0, T1, Q0, M, w->snap, vp, wrong, NULL);
-            if (left < wrong)
-                left += sliver_count(T0, T1, M, Q1, w->snap, vp, wrong - left, NULL);
-            struct clip_recipe r = { .kind = CLIP_V_INNER };
-            if (left >= wrong || !grid_recipe(w, pos, M, &r))
-                continue;
-            int ap = bent_apex(Vp, np, k, M, sp, w->snap);
-            int aq = ap < 0 ? -1 : bent_apex(Vq, nq, kq, M, sq, w->snap);
-            if (aq < 0)
-                continue;
-            int v = clip_split_add_vertex(s, &r);
-            if (v < 0 || !clip_split_insert_corner(s, p, k, (unsigned)v, (unsigned)ap) ||
-                !clip_split_insert_corner(s, q, kq, (unsigned)v, (unsigned)aq))
-                return -1;
-            *id = (unsigned)v;
-            return 1;
-        }
+        int ap = bent_apex(Vp, np, k, M, sp, w->snap);
+        int aq = ap < 0 ? -1 : bent_apex(Vq, nq, kq, M, sq, w->snap);
+        if (aq < 0)
+            continue;
+        int v = clip_split_add_vertex(s, &r);
+        if (v < 0 || !clip_split_insert_corner(s, p, k, (unsigned)v, (unsigned)ap) ||
+            !clip_split_insert_corner(s, q, kq, (unsigned)v, (unsigned)aq))
+            return -1;
+        *id = (unsigned)v;
+        return 1;
     }
     return 0;
 }
@@ -2014,12 +2025,7 @@ static bool edge_grid(const struct clip_window *w, const float *pa, const float 
     for (int i = 0; i < 4; i++)
         p[i] = (float)((double)pa[i] + u * ((double)pb[i] - (double)pa[i]));
     to_clip(w, p, c);
-    if (!(c[3] > 0))
-        return false;
-    clip_to_grid(w, c, out);
-    out[0] /= w->snap;
-    out[1] /= w->snap;
-    return true;
+    return clip_to_point(w, c, out);
 }
 
 /* The host's window position of the end of segment pa-pb at pa (the whole segment's, cut
