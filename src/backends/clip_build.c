@@ -1204,19 +1204,61 @@ static unsigned view_cuts(const double c[3][4], double cut[CLIP_MAX_CUTS][3])
     return n ? 2 : 0;
 }
 
+/* The host's clip coordinates of object point o, in float as the vertex program computes them
+ * (m[r] o0 + m[4 + r] o1 + m[8 + r] o2 + m[12 + r] o3, in that order; host_line_end). */
+static void host_clip_float(const struct clip_window *w, const float *o, float c[4])
+{
+    for (int r = 0; r < 4; r++) {
+        float x = (float)w->mvp[r] * o[0];
+        x = x + (float)w->mvp[4 + r] * o[1];
+        x = x + (float)w->mvp[8 + r] * o[2];
+        c[r] = x + (float)w->mvp[12 + r] * o[3];
+    }
+}
+
+/* llvmpipe's util_iround on x86-64: (int)(f + 0.5f) for f >= 0, (int)(f - 0.5f) below. */
+static double host_iround(float f)
+{
+    return f >= 0 ? (double)(int)(f + 0.5f) : (double)(int)(f - 0.5f);
+}
+
+/* The window position (GL's, y up) of the host's float clip coordinates p, rounded to the grid
+ * as the host rounds it: the viewport transform in float, p oow scale + translate (the draw
+ * module's, interp in draw_pipe_clip.c and the vertex program's), in Gallium's coordinates,
+ * whose y runs down from the framebuffer's top (scale -h/2, translate fb_height - y - h/2;
+ * the framebuffer's top is taken to be the viewport's), then llvmpipe's setup
+ * subpixel_snap(v - 0.5).  A vertex at GL y 3490.500244 / 256 is at Gallium y 4701.5 / 256
+ * exactly in float (18.3652334 = 16 + 2.3652334 rounds up to the tie), which rounds away to
+ * GL 3490, where GL's y rounded in double gives 3491 (seed 22152: a near-plane cut's corner
+ * placed against the line it would have been on in double; the host's piece covered a pixel
+ * centre the host's triangle does not). */
+static void host_window_float(const struct clip_window *w, const float p[4], double out[2])
+{
+    float oow = 1.0f / p[3];
+    float sx = (float)(0.5 * w->viewport[2]), sy = (float)(0.5 * w->viewport[3]);
+    float x = p[0] * oow;
+    x = x * sx;
+    x = x + (float)(w->viewport[0] + 0.5 * w->viewport[2]);
+    float y = p[1] * oow;
+    y = y * -sy;
+    y = y + sy;                                   /* fb_height - (vy + h/2), fb_height = vy + h */
+    double top = w->viewport[1] + w->viewport[3];
+    out[0] = (host_iround((x - 0.5f) * (float)w->snap) + 0.5 * w->snap) / w->snap;
+    out[1] = top - (host_iround((y - 0.5f) * (float)w->snap) + 0.5 * w->snap) / w->snap;
+}
+
 /* The window position of a split vertex (its recipe applied in float as gen_vertex applies
  * it, then the host's transform), rounded to the grid; no view-volume test (a point on the
  * cut plane may round to either side of it).  False behind the eye. */
 static bool recipe_window(const struct clip_window *w, const float *const pos[3],
                           const struct clip_recipe *r, double out[2])
 {
-    float p[4];
-    double c[4];
+    float p[4], c[4];
     clip_recipe_apply(r, pos, 4, p);
-    to_clip(w, p, c);
+    host_clip_float(w, p, c);
     if (!(c[3] > 0))
         return false;
-    clip_to_window(w, c, out);
+    host_window_float(w, c, out);
     return true;
 }
 
@@ -1241,33 +1283,40 @@ static void cut_weights(const double e0[3], const double e1[3], double t, double
  * -x, +x, -y, +y first: where the triangle also crosses one of those, the edge along the
  * near or far plane ends on the viewport's border, not at the triangle's own edge (seed
  * 7889: a strip triangle cut at x = w before z = -w, the line 0.0005 px from a pixel
- * centre through a point beyond the border).  Followed here in double, each point knowing
- * the planes it lies on.  False when the polygon has no such edge. */
+ * centre through a point beyond the border).  Followed here as the draw module computes it,
+ * in float (do_clip_tri and interp in draw_pipe_clip.c): the vertices' clip coordinates
+ * from the vertex program (host_clip_float), each plane's distance w -+ x, the new point
+ * from the vertex outside, out + t (in - out) at t = d_out / (d_out - d_in), then the
+ * viewport in float (seed 22152: the near-plane line computed in double passed 0.001 px from
+ * a pixel centre on the other side of it than the host's), each point knowing the planes it
+ * lies on.  False when the polygon has no such edge. */
 static bool host_cut_edge(const struct clip_window *w, const float *const pos[3], int plane,
                           double A[2], double B[2])
 {
-    double c[2][16][4];
+    float c[2][16][4];
     unsigned on[2][16], n = 3, cur = 0;
     for (int i = 0; i < 3; i++) {
-        to_clip(w, pos[i], c[0][i]);
+        host_clip_float(w, pos[i], c[0][i]);
         on[0][i] = 0;
     }
     for (int p = 0; p < 6 && n >= 3; p++) {
         int axis = p / 2;
         /* Mesa's order: x <= w, x >= -w, y <= w, y >= -w, z >= -w (near), z <= w (far) */
-        double sign = (p & 1) == (p < 4) ? 1 : -1;
+        float sign = (p & 1) == (p < 4) ? 1.0f : -1.0f;
         unsigned m = 0, nxt = cur ^ 1;
         for (unsigned k = 0; k < n && m + 2 <= 16; k++) {
-            const double *a = c[cur][k], *b = c[cur][(k + 1) % n];
-            double da = a[3] + sign * a[axis], db = b[3] + sign * b[axis];
-            if (da >= 0) {
+            const float *a = c[cur][k], *b = c[cur][(k + 1) % n];
+            float da = a[3] + sign * a[axis], db = b[3] + sign * b[axis];
+            if (!(da < 0)) {
                 memcpy(c[nxt][m], a, sizeof c[0][0]);
                 on[nxt][m++] = on[cur][k];
             }
             if ((da < 0) != (db < 0)) {
-                double t = da / (da - db);
+                const float *out = da < 0 ? a : b, *in = da < 0 ? b : a;
+                float dout = da < 0 ? da : db, din = da < 0 ? db : da;
+                float t = dout / (dout - din);
                 for (int r = 0; r < 4; r++)
-                    c[nxt][m][r] = a[r] + t * (b[r] - a[r]);
+                    c[nxt][m][r] = out[r] + t * (in[r] - out[r]);
                 on[nxt][m++] = (on[cur][k] & on[cur][(k + 1) % n]) | 1u << p;
             }
         }
@@ -1277,8 +1326,8 @@ static bool host_cut_edge(const struct clip_window *w, const float *const pos[3]
     for (unsigned k = 0; k < n && n >= 3; k++) {
         unsigned j = (k + 1) % n;
         if ((on[cur][k] & on[cur][j]) >> plane & 1 && c[cur][k][3] > 0 && c[cur][j][3] > 0) {
-            clip_to_window(w, c[cur][k], A);
-            clip_to_window(w, c[cur][j], B);
+            host_window_float(w, c[cur][k], A);
+            host_window_float(w, c[cur][j], B);
             return true;
         }
     }
