@@ -1239,6 +1239,7 @@ class Judge:
         self.d24(out, raws, others, masks)
         self.d25(out, raws, others, masks)
         self.d26(out, raws, others, masks)
+        self.d27(out, raws, others, masks)
         self.d12(out, raws)
         self.copied(out, raws)
         return out
@@ -1440,6 +1441,17 @@ class Judge:
         mode from the host."""
         self.respecified(out, raws, others, masks, without_unused_cube_texgen_modes, 'D25',
                          ('backend', 'layer', 'three-way'))
+
+    def d27(self, out, raws, others, masks):
+        """D27 (README): D23 and D17 at once.  Where the raw host, given each
+        GL_COMPILE_AND_EXECUTE list's commands directly (lists_direct; GL 1.3 5.4: they "are
+        executed as they are compiled") and with a glFlush after every glEnd and glRect
+        (--flush-ends; 5.5: Flush changes no pixel), draws another picture, and that picture is
+        what the backend drew, the difference is llvmpipe's merge of a list's blocks into one
+        draw, which a flush inside the list cannot undo (it is compiled, not executed) and D23's
+        re-run keeps (it has no flush)."""
+        self.respecified(out, raws, others, masks, lists_direct, 'D27',
+                         ('backend', 'layer', 'three-way'), ['--flush-ends'])
 
     def d26(self, out, raws, others, masks):
         """D26 (README): GL 1.3 2.6.1, "If a specified polygon is nonconvex when projected onto

@@ -1421,6 +1421,27 @@ def test_d26(runner):
     check('D26: a pixel differing in the Rect', cls(altered(27, 27)), 'backend')
 
 
+def test_d27(runner):
+    """D27: where the raw host, given the COMPILE_AND_EXECUTE list's commands directly and
+    flushed after every block, draws what the backend drew, and neither D23's nor D17's re-run
+    alone does (seed 74865: a list's GL_QUADS and the Rect after them, merged into one draw)."""
+    with open(os.path.join(HERE, 'regress', 'mesa-list-quads-merged-with-rect.seq')) as f:
+        text = ''.join(l for l in f if not l.startswith('#'))
+    raw = runner.replay('raw', [text])[0].get(0)
+    direct = dt.lists_direct(raw)
+    again = runner.replay('raw', [direct], ['--flush-ends'])[0].get(0)
+    only_direct = runner.replay('raw', [direct])[0].get(0)
+    only_flushed = runner.replay('raw', [text], ['--flush-ends'])[0].get(0)
+    moved = runner.replay('raw', [direct.replace('Rect -0.308', 'Rect -0.258')],
+                          ['--flush-ends'])[0].get(0)
+    check('D27 control: given directly and flushed, Mesa draws otherwise than the list',
+          raw.image != again.image, True)
+    check('D27 control: neither given directly alone (D23) nor flushed alone (D17) does',
+          (only_direct.image == raw.image, only_flushed.image == raw.image), (True, True))
+    check_rule(runner, 'd27', raw, text, 'backend', again,
+               'what the host draws given the commands directly and flushed', moved)
+
+
 def main():
     test_d6()
     test_results_merge()
@@ -1470,6 +1491,7 @@ def main():
         test_d24(runner)
         test_whole_prims(runner)
         test_d26(runner)
+        test_d27(runner)
         test_profile_check(runner)
         test_profile_shrink(runner)
     print('%d checks failed' % len(failures) if failures else 'PASS')
