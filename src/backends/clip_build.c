@@ -1235,7 +1235,7 @@ static unsigned view_cuts(const double c[3][4], double cut[CLIP_MAX_CUTS][3])
 }
 
 /* The host's clip coordinates of object point o, in float as the vertex program computes them
- * (m[r] o0 + m[4 + r] o1 + m[8 + r] o2 + m[12 + r] o3, in that order; host_line_end). */
+ * (m[r] o0 + m[4 + r] o1 + m[8 + r] o2 + m[12 + r] o3, in that order). */
 static void host_clip_float(const struct clip_window *w, const float *o, float c[4])
 {
     for (int r = 0; r < 4; r++) {
@@ -1939,14 +1939,17 @@ static bool emit_triangle(struct clip_build *b, const struct clip_draw *d, const
     if (!clip_split_triangle_cut(&b->split, b->nunits, dirs, ncut, cut))
         return false;
     if (d->window) {
-        /* The vertices as split (bend_boundaries needs their exact places), then placed. */
+        /* The vertices as split (bend_boundaries, for pieces filled, needs their exact
+         * places), then placed. */
         struct clip_split *s = &b->split;
-        if (!grow((void **)&b->exact, &b->cap_exact, s->nv, sizeof *b->exact))
-            return false;
-        memcpy(b->exact, s->v, s->nv * sizeof *s->v);
-        b->nexact = s->nv;
-        if (!place_edge_points(b, d, tri, s, ncut) ||
-            (s->npiece > 1 && !b->edge_flags && !b->point_mode && !bend_boundaries(b, d, pos)))
+        bool bend = s->npiece > 1 && !b->edge_flags && !b->point_mode;
+        if (bend) {
+            if (!grow((void **)&b->exact, &b->cap_exact, s->nv, sizeof *b->exact))
+                return false;
+            memcpy(b->exact, s->v, s->nv * sizeof *s->v);
+            b->nexact = s->nv;
+        }
+        if (!place_edge_points(b, d, tri, s, ncut) || (bend && !bend_boundaries(b, d, pos)))
             return false;
     }
     size_t np = b->split.npiece;
@@ -2079,8 +2082,7 @@ static bool edge_grid(const struct clip_window *w, const float *pa, const float 
 
 /* The host's window position of the end of segment pa-pb at pa (the whole segment's, cut
  * where the host clips it), as Mesa's draw module computes it in float: both vertices' clip
- * coordinates in float (the vertex program's m[r] o0 + m[4 + r] o1 + m[8 + r] o2 + m[12 + r] o3,
- * in that order, as device_xy), the cut of each plane the end is outside of at
+ * coordinates in float (host_clip_float, as device_xy), the cut of each plane the end is outside of at
  * t = d0 / (d0 - d1) and pa + t (pb - pa) (draw_pipe_clip.c, do_clip_line and interp), then
  * the viewport in float.  A cut end computed in double lands up to a float ulp from the host's,
  * which matters only when it is at a rounding tie of the 1/256 grid (seed 29240: the host's
@@ -2090,14 +2092,8 @@ static bool host_line_end(const struct clip_window *w, const float *pa, const fl
                           double out[2])
 {
     float c[2][4];
-    const float *o[2] = { pa, pb };
-    for (int k = 0; k < 2; k++)
-        for (int r = 0; r < 4; r++) {
-            float x = (float)w->mvp[r] * o[k][0];
-            x = x + (float)w->mvp[4 + r] * o[k][1];
-            x = x + (float)w->mvp[8 + r] * o[k][2];
-            c[k][r] = x + (float)w->mvp[12 + r] * o[k][3];
-        }
+    host_clip_float(w, pa, c[0]);
+    host_clip_float(w, pb, c[1]);
     float t = 0;
     for (int plane = 0; plane < 6; plane++) {
         int axis = plane / 2;
