@@ -329,15 +329,26 @@ static void restore_current(const struct current *s, const char *attrs)
         glMultiTexCoord4fv(GL_TEXTURE1, s->t[1]);
 }
 
+/* An Arrays op's vertex count, within the arrays; whether it asks for `convex` positions. */
+static GLsizei arrays_count(const struct dt_op *op)
+{
+    return I(op, 2) < 1 ? 1 : I(op, 2) > NV - 4 ? NV - 4 : I(op, 2);
+}
+
+static int arrays_convex(const struct dt_op *op)
+{
+    return op->n > 5 && !strcmp(op->s[5], "convex");
+}
+
 void dt_x_arrays(const struct dt_op *op, struct xstate *x)
 {
     static struct arrays a;
     const char *kind = op->s[0], *attrs = op->s[3];
     GLenum mode = E(op, 1);
-    GLsizei count = I(op, 2) < 1 ? 1 : I(op, 2) > NV - 4 ? NV - 4 : I(op, 2);
+    GLsizei count = arrays_count(op);
     GLint client_unit = GL_TEXTURE0;
     glGetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &client_unit);
-    fill_arrays(&a, U(op, 4), x->o->mask, op->n > 5 && !strcmp(op->s[5], "convex"), mode);
+    fill_arrays(&a, U(op, 4), x->o->mask, arrays_convex(op), mode);
     struct current before;
     save_current(&before);
     if (!strcmp(kind, "Interleaved")) {
@@ -427,8 +438,8 @@ static int op_positions(const struct dt_op *op, double (*pos)[4], int max, GLenu
     static struct arrays a;
     const char *kind = op->s[0];
     *mode = E(op, 1);
-    GLsizei count = I(op, 2) < 1 ? 1 : I(op, 2) > NV - 4 ? NV - 4 : I(op, 2);
-    fill_arrays(&a, U(op, 4), 0, op->n > 5 && !strcmp(op->s[5], "convex"), *mode);
+    GLsizei count = arrays_count(op);
+    fill_arrays(&a, U(op, 4), 0, arrays_convex(op), *mode);
     int sequential = !strcmp(kind, "DrawArrays") || !strcmp(kind, "Interleaved");
     for (GLsizei k = 0; k < count && n < max; k++, n++) {
         const GLfloat *p = a.pos[sequential ? k : a.idx[k]];
