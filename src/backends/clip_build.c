@@ -942,16 +942,6 @@ static bool recipe_lands_on(const struct clip_window *w, const float *const pos[
     return fabs(g[0] - Q[0] * w->snap) <= 0.25 && fabs(g[1] - Q[1] * w->snap) <= 0.25;
 }
 
-/* When no place along the edge keeps the slivers clear: a grid point next to the host's line
- * A-B itself.  The host rasterizes the edge between its ends rounded to the grid, up to half a
- * grid step off the line the edge's own points follow, so near an end every point of the edge
- * can round to the same side of A-B (seed 1043: a pixel centre 0.00003 px outside a glRect's
- * edge, every point rounding 0.002 px outside, the pieces covering the centre).  The point
- * is reached with weights slightly off the edge (the third vertex's a few 1/256 px over the
- * triangle's height): its attributes are those the host interpolates there.  Candidates go
- * row by row (the major axis) out from P0 (the point's place), strictly between prev and N
- * (the next point's place), nearest the line first; the choice depends on the edge's data
- * only, so a triangle sharing the edge takes the same grid point.  False: none found. */
 /* *r made the recipe of grid point Q (weights of the triangle's vertices that land there);
  * false when none does. */
 static bool grid_recipe(const struct clip_window *w, const float *const pos[3], const double Q[2],
@@ -1049,6 +1039,16 @@ static int near_line_points(const struct clip_window *w, const double A[2], cons
     return n;
 }
 
+/* When no place along the edge keeps the slivers clear: a grid point next to the host's line
+ * A-B itself.  The host rasterizes the edge between its ends rounded to the grid, up to half a
+ * grid step off the line the edge's own points follow, so near an end every point of the edge
+ * can round to the same side of A-B (seed 1043: a pixel centre 0.00003 px outside a glRect's
+ * edge, every point rounding 0.002 px outside, the pieces covering the centre).  The point
+ * is reached with weights slightly off the edge (the third vertex's a few 1/256 px over the
+ * triangle's height): its attributes are those the host interpolates there.  Candidates go
+ * row by row (the major axis) out from P0 (the point's place), strictly between prev and N
+ * (the next point's place), nearest the line first; the choice depends on the edge's data
+ * only, so a triangle sharing the edge takes the same grid point.  False: none found. */
 static bool place_off_edge(const struct clip_window *w, const float *const pos[3],
                            const double A[2], const double B[2], double prev[2],
                            const double P0[2], const double N[2], int reach,
